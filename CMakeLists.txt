@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.20)
+project(rockdem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Used by the calibration driver (issue 3); found now so the whole stack installs at once.
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(GTest REQUIRED)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE ROCKDEM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ROCKDEM_COMMIT)
+  set(ROCKDEM_COMMIT "unknown")
+endif()
+
+set(ROCKDEM_WARNINGS -Wall -Wextra)
+
+add_library(rockdem_kernel STATIC
+  kernel/particles.cpp
+  kernel/neighbor_list.cpp
+  kernel/time_step.cpp
+  kernel/simulation_options.cpp
+  kernel/simulation.cpp)
+target_include_directories(rockdem_kernel PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rockdem_kernel PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_options(rockdem_kernel PRIVATE ${ROCKDEM_WARNINGS})
+
+add_library(rockdem_io STATIC
+  io/units.cpp
+  io/config_node.cpp
+  io/atomic_file.cpp
+  io/particle_snapshot.cpp
+  io/plot.cpp)
+target_include_directories(rockdem_io PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rockdem_io PUBLIC rockdem_kernel yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
+target_compile_options(rockdem_io PRIVATE ${ROCKDEM_WARNINGS})
+
+add_library(rockdem_calibrate STATIC
+  calibrate/packing_random.cpp
+  calibrate/packing_lattice.cpp
+  calibrate/packing_file.cpp
+  calibrate/packing_cache.cpp
+  calibrate/specimen.cpp
+  calibrate/lab_config.cpp
+  calibrate/lab_measure.cpp
+  calibrate/lab_scene.cpp
+  calibrate/lab_ucs.cpp
+  calibrate/lab_brazilian.cpp
+  calibrate/lab_report.cpp)
+target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rockdem_calibrate PUBLIC rockdem_io ${NLOPT_LIBRARIES} Ceres::ceres)
+target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}"
+                                                    ROCKDEM_COMMIT="${ROCKDEM_COMMIT}")
+target_compile_options(rockdem_calibrate PRIVATE ${ROCKDEM_WARNINGS})
+
+add_executable(rockdem app/main.cpp app/cli.cpp)
+target_link_libraries(rockdem PRIVATE rockdem_calibrate)
+target_compile_options(rockdem PRIVATE ${ROCKDEM_WARNINGS})
+
+enable_testing()
+add_executable(rockdem_tests
+  tests/test_units.cpp
+  tests/test_config_errors.cpp
+  tests/test_two_particle.cpp
+  tests/test_time_step.cpp
+  tests/test_lattice.cpp
+  tests/test_packing.cpp
+  tests/test_lab.cpp
+  tests/test_case_sandstone.cpp)
+target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
+target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
+target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                 ROCKDEM_BINARY="$<TARGET_FILE:rockdem>")
+add_dependencies(rockdem_tests rockdem)
+include(GoogleTest)
+gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache")

@@ -1,0 +1,96 @@
+#include "app/cli.hpp"
+
+#include <cstdlib>
+
+#include "io/errors.hpp"
+
+namespace rockdem::app {
+namespace {
+
+long parse_long(const std::string& flag, const std::string& text, long lo, long hi) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < lo || v > hi)
+    throw io::InputError("command line: " + flag + " '" + text + "' must be an integer in [" +
+                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+}  // namespace
+
+std::string usage(const std::string& command) {
+  const std::string common =
+      "  -o RESULT.yaml     result file (default results/<config>_<test>.yaml); curves, plots and\n"
+      "                     particle snapshots are written next to it\n"
+      "  --set key=value    override a config key, e.g. --set loading.strain_rate=0.25\n"
+      "  --seed N           packing seed (same as --set specimen.seed=N)\n"
+      "  --threads N        OpenMP threads (results are identical for any N)\n"
+      "  -h, --help         this help\n";
+  if (command == "ucs")
+    return "usage: rockdem ucs CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] [--threads N]\n"
+           "Virtual unconfined compression test: E, nu, sigma_c and the stress-strain curves.\n" + common;
+  if (command == "brazilian")
+    return "usage: rockdem brazilian CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] [--threads N]\n"
+           "Virtual Brazilian test: sigma_t = 2F/(pi D t) and the force-time curve.\n" + common;
+  if (command == "bench")
+    return "usage: rockdem bench [CONFIG.yaml] [--set key=value ...] [--threads N]\n"
+           "Runs a UCS to post-peak (default: a 5,000-sphere sandstone cylinder) and reports\n"
+           "particle-steps per second and the whole-test time. Writes nothing.\n" + common;
+  return "usage: rockdem COMMAND [options]\n"
+         "commands:\n"
+         "  ucs CONFIG.yaml         virtual unconfined compression test\n"
+         "  brazilian CONFIG.yaml   virtual Brazilian (indirect tension) test\n"
+         "  bench [CONFIG.yaml]     kernel speed on a 5,000-sphere UCS\n"
+         "Run 'rockdem COMMAND --help' for a command's options. Exit codes: 0 success,\n"
+         "2 bad input (nothing written), 1 anything else (e.g. a numerical instability).\n";
+}
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine c;
+  for (int k = 0; k < argc; ++k) c.joined += std::string(k ? " " : "") + argv[k];
+  if (argc < 2) {
+    c.help = true;
+    return c;
+  }
+  c.command = argv[1];
+  if (c.command == "-h" || c.command == "--help") {
+    c.command.clear();
+    c.help = true;
+    return c;
+  }
+  if (c.command != "ucs" && c.command != "brazilian" && c.command != "bench")
+    throw io::InputError("command line: unknown command '" + c.command + "' (ucs, brazilian, bench)");
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= argc) throw io::InputError(std::string("command line: ") + flag + " needs a value");
+      return argv[++k];
+    };
+    if (a == "-h" || a == "--help") {
+      c.help = true;
+    } else if (a == "-o" || a == "--output") {
+      c.output = value("-o");
+    } else if (a == "--set") {
+      const std::string kv = value("--set");
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw io::InputError("command line: --set '" + kv + "' must be key=value");
+      c.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (a == "--seed") {
+      c.seed = parse_long("--seed", value("--seed"), 0, 1L << 40);
+    } else if (a == "--threads") {
+      c.threads = static_cast<int>(parse_long("--threads", value("--threads"), 1, 1024));
+    } else if (!a.empty() && a[0] == '-') {
+      throw io::InputError("command line: unknown option '" + a + "'");
+    } else if (c.config.empty()) {
+      c.config = a;
+    } else {
+      throw io::InputError("command line: unexpected argument '" + a + "'");
+    }
+  }
+  if (!c.help && c.config.empty() && c.command != "bench")
+    throw io::InputError("command line: " + c.command + " needs a CONFIG.yaml");
+  return c;
+}
+
+}  // namespace rockdem::app

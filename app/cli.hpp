@@ -1,0 +1,26 @@
+#pragma once
+// Command-line parsing for the rockdem subcommands.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rockdem::app {
+
+struct CommandLine {
+  std::string command;                 ///< ucs | brazilian | bench
+  std::string config;                  ///< CONFIG.yaml
+  std::string output;                  ///< -o RESULT.yaml
+  std::vector<std::pair<std::string, std::string>> sets;  ///< --set key=value
+  std::optional<long> seed;            ///< --seed N
+  int threads = 0;                     ///< --threads N (0: OpenMP default)
+  bool help = false;
+  std::string joined;                  ///< the whole command line, for provenance
+};
+
+/// Throws io::InputError on a malformed command line.
+CommandLine parse_command_line(int argc, char** argv);
+
+std::string usage(const std::string& command);
+
+}  // namespace rockdem::app

@@ -1,0 +1,37 @@
+#include "calibrate/lab_brazilian.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "calibrate/lab_scene.hpp"
+
+namespace rockdem::calibrate {
+
+LabResult run_brazilian(const LabConfig& config) {
+  LabResult result;
+  LabScene scene = make_lab_scene(config, 1, &result);
+  const auto& c = scene.specimen.container;
+  const double D = c.diameter, t = c.height;
+  run_loading(
+      config, scene, [&](double force) { return 2.0 * force / (std::numbers::pi * D * t); },
+      [](LabSample&) {}, &result);
+  result.sigma_t = result.curve[result.peak_index].stress;
+
+  // Where does failure start? Breaks before the peak, by distance from the disc axis.
+  const double peak_time = result.curve[result.peak_index].time;
+  std::vector<double> rho;
+  for (const auto& b : result.breaks)
+    if (b.time <= peak_time) rho.push_back(std::hypot(b.position[0], b.position[1]) / (0.5 * D));
+  if (!rho.empty()) {
+    const std::size_t first = std::max<std::size_t>(std::min<std::size_t>(5, rho.size()), rho.size() / 10);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < first; ++k) sum += rho[k];
+    result.first_breaks_radius = sum / first;
+    std::size_t central = 0;
+    for (double r : rho) central += r < 0.5;
+    result.prepeak_breaks_central_fraction = static_cast<double>(central) / rho.size();
+  }
+  return result;
+}
+
+}  // namespace rockdem::calibrate

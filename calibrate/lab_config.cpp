@@ -1,0 +1,142 @@
+#include "calibrate/lab_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+namespace rockdem::calibrate {
+namespace {
+
+using io::ConfigNode;
+using io::Range;
+namespace dim = io::dim;
+
+MaterialConfig read_material(const ConfigNode& m) {
+  // Parameter files written by the calibration carry extra keys; they are accepted here.
+  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density"});
+  MaterialConfig c;
+  c.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
+  c.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
+  c.R_n = m.quantity("R_n", dim::kForce, Range::positive());
+  c.R_T = m.quantity("R_T", dim::kForce, Range::positive());
+  c.friction = m.number("friction", Range::closed(0.0, 10.0), 0.5);
+  c.density = m.quantity("density", dim::kDensity, Range::positive());
+  return c;
+}
+
+SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
+  s.allow_keys({"packing", "file", "shape", "diameter", "height", "width", "thickness", "radius",
+                "radius_ratio", "seed", "bond_gap", "solid_fraction", "flat_angle"});
+  SpecimenConfig c;
+  const std::string packing = s.text("packing", {"random", "simple_cubic", "file"}, "random");
+  c.packing = packing == "random" ? PackingKind::kRandom
+              : packing == "file" ? PackingKind::kFile
+                                  : PackingKind::kSimpleCubic;
+  const std::string shape = s.text("shape", {"cylinder", "disc", "prism", "box"},
+                                   test == LabTest::kUcs ? "cylinder" : "disc");
+  auto& k = c.container;
+  k.shape = shape == "cylinder" ? Shape::kCylinder
+            : shape == "disc"   ? Shape::kDisc
+            : shape == "prism"  ? Shape::kPrism
+                                : Shape::kBox;
+  if (test == LabTest::kBrazilian && k.shape != Shape::kDisc)
+    s.fail("shape", "the Brazilian test needs shape: disc");
+  if (c.packing == PackingKind::kFile) {
+    c.file = s.path_text("file");
+    if (!std::filesystem::is_regular_file(c.file)) s.fail("file", "packing file '" + c.file + "' not found");
+  }
+  const bool round = k.shape == Shape::kCylinder || k.shape == Shape::kDisc;
+  const bool from_file = c.packing == PackingKind::kFile;
+  if (round) {
+    k.diameter = from_file ? 0.0 : s.quantity("diameter", dim::kLength, Range::positive());
+  } else if (!from_file) {
+    k.width = s.quantity("width", dim::kLength, Range::positive());
+    k.thickness = k.shape == Shape::kBox ? s.quantity("thickness", dim::kLength, Range::positive()) : k.width;
+  }
+  if (!from_file) {
+    const double base = round ? k.diameter : k.width;
+    const double default_height = k.shape == Shape::kDisc ? 0.5 * base : 2.0 * base;
+    k.height = s.quantity("height", dim::kLength, Range::positive(), default_height);
+  }
+  const double flat_deg = s.number("flat_angle", Range::closed(0.0, 60.0), 20.0);
+  k.flat_angle = k.shape == Shape::kDisc ? flat_deg * std::numbers::pi / 180.0 : 0.0;
+  if (!from_file) {
+    c.radius = s.quantity("radius", dim::kLength, Range::positive());
+    const double smallest = std::min({round ? k.diameter : k.width,
+                                      k.shape == Shape::kBox ? k.thickness : 1e300, k.height});
+    if (c.radius * 8.0 > smallest)
+      s.fail("radius", "a radius of " + std::to_string(c.radius) +
+                           " m leaves fewer than 4 particles across the specimen (smallest "
+                           "dimension " + std::to_string(smallest) + " m); allowed: radius <= " +
+                           std::to_string(smallest / 8.0) + " m");
+  }
+  c.radius_ratio = s.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
+  c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
+  c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
+  c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
+  return c;
+}
+
+LoadingConfig read_loading(const ConfigNode& l, LabTest test, const MaterialConfig& m) {
+  l.allow_keys({"strain_rate", "max_strain", "stop_fraction", "platen_friction",
+                "platen_stiffness", "fit_low", "fit_high"});
+  LoadingConfig c;
+  c.strain_rate = l.quantity("strain_rate", dim::kRate, Range::open(0.0, 1e4),
+                             2.5);
+  c.max_strain = l.number("max_strain", Range::open(0.0, 0.5), 0.1);
+  c.stop_fraction = l.number("stop_fraction", Range::open(0.0, 1.0), 0.7);
+  c.platen_friction = l.number("platen_friction", Range::closed(0.0, 10.0), 0.0);
+  c.platen_stiffness = l.quantity("platen_stiffness", dim::kStiffness, Range::positive(), m.k_n);
+  c.fit_low = l.number("fit_low", Range::closed(0.0, 0.9), 0.1);
+  c.fit_high = l.number("fit_high", Range::closed(0.05, 1.0), 0.5);
+  if (c.fit_high <= c.fit_low) l.fail("fit_high", "must exceed loading.fit_low");
+  return c;
+}
+
+}  // namespace
+
+kernel::SimulationOptions kernel_options(const LabConfig& c) {
+  kernel::SimulationOptions o = c.kernel;
+  o.bond = {c.material.k_n, c.material.k_T, c.material.R_n, c.material.R_T, 0.0};
+  o.friction = c.material.friction;
+  return o;
+}
+
+LabConfig read_lab_config(const ConfigNode& root, LabTest test) {
+  root.allow_keys({"material", "specimen", "loading", "damping", "time_step", "neighbor", "output"});
+  LabConfig c;
+  c.source = root.file();
+  c.test = test;
+  if (!root.has("material")) root.fail("material", "is missing (k_n, k_T, R_n, R_T, friction, density)");
+  if (!root.has("specimen")) root.fail("specimen", "is missing (packing, shape, diameter, radius, ...)");
+  c.material = read_material(root.section("material"));
+  c.specimen = read_specimen(root.section("specimen"), test);
+  c.loading = read_loading(root.section("loading"), test, c.material);
+
+  const ConfigNode damping = root.section("damping");
+  damping.allow_keys({"local", "viscous"});
+  c.kernel.local_damping = damping.number("local", Range{0.0, 1.0, false, true}, 0.7);
+  c.kernel.viscous_damping = damping.number("viscous", Range::closed(0.0, 1.0), 0.0);
+
+  const ConfigNode step = root.section("time_step");
+  step.allow_keys({"safety", "estimate", "fixed"});
+  c.kernel.time_step_safety = step.number("safety", Range{0.0, 2.0, true, false}, 0.8);
+  c.kernel.estimate = step.text("estimate", {"element", "pair"}, "element") == "pair"
+                          ? kernel::TimeStepEstimate::kPair
+                          : kernel::TimeStepEstimate::kElement;
+  c.kernel.fixed_time_step = step.quantity("fixed", io::dim::kTime, Range::non_negative(), 0.0);
+
+  const ConfigNode neighbor = root.section("neighbor");
+  neighbor.allow_keys({"skin"});
+  // Stored as a length later, once the radius is known; here as a fraction of r_min.
+  c.kernel.skin = neighbor.number("skin", Range{0.0, 2.0, true, false}, 0.3);
+
+  const ConfigNode output = root.section("output");
+  output.allow_keys({"snapshot", "plot", "samples"});
+  c.output.snapshot = output.flag("snapshot", true);
+  c.output.plot = output.flag("plot", true);
+  c.output.samples = static_cast<int>(output.integer("samples", 10, 1000000, 2000));
+  return c;
+}
+
+}  // namespace rockdem::calibrate

@@ -1,0 +1,210 @@
+#include "calibrate/lab_report.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/plot.hpp"
+
+namespace rockdem::calibrate {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string stem_of(const std::string& path) {
+  fs::path p(path);
+  return (p.parent_path() / p.stem()).string();
+}
+
+std::string curve_csv(const LabResult& r) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "time_s,platen_strain,axial_strain,lateral_strain,stress_Pa,force_N,tensile_breaks,shear_breaks\n";
+  for (const auto& c : r.curve)
+    s << c.time << ',' << c.platen_strain << ',' << c.axial_strain << ',' << c.lateral_strain << ','
+      << c.stress << ',' << c.force << ',' << c.tensile_breaks << ',' << c.shear_breaks << '\n';
+  return s.str();
+}
+
+std::string breaks_csv(const LabResult& r) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "time_s,x_m,y_m,z_m,type,i,j\n";
+  for (const auto& b : r.breaks)
+    s << b.time << ',' << b.position[0] << ',' << b.position[1] << ',' << b.position[2] << ','
+      << (b.type == kernel::BondFailure::kTensile ? "tensile" : "shear") << ',' << b.i << ','
+      << b.j << '\n';
+  return s.str();
+}
+
+io::SnapshotFields fields_for(const LabResult& r, const kernel::Particles& p, double time) {
+  io::SnapshotFields f;
+  f.broken_bonds.assign(p.size(), 0);
+  for (const auto& b : r.breaks)
+    if (b.time <= time) ++f.broken_bonds[b.i], ++f.broken_bonds[b.j];
+  f.displacement.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) f.displacement[i] = p.position[i] - r.initial_position[i];
+  return f;
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+
+void plot_curves(const std::string& stem, const LabResult& r) {
+  const bool ucs = r.test == LabTest::kUcs;
+  io::PlotSpec spec;
+  spec.csv_path = stem + "_curve.csv";
+  spec.png_path = stem + "_curve.png";
+  if (ucs) {
+    spec.title = "UCS: axial stress against strain (gauge strains from particles)";
+    spec.x_label = "strain [%]";
+    spec.y_label = "axial stress [MPa]";
+    spec.y2_label = "broken bonds";
+    spec.x_scale = 100.0;
+    spec.y_scale = 1e-6;
+    spec.series = {{3, 5, "axial strain (gauge)"}, {4, 5, "lateral strain (gauge)"},
+                   {2, 5, "platen strain"}, {2, 7, "tensile breaks vs platen strain", true},
+                   {2, 8, "shear breaks vs platen strain", true}};
+  } else {
+    spec.title = "Brazilian: platen force against time";
+    spec.x_label = "time [ms]";
+    spec.y_label = "platen force [kN]";
+    spec.y2_label = "broken bonds";
+    spec.x_scale = 1e3;
+    spec.y_scale = 1e-3;
+    spec.series = {{1, 6, "force"}, {1, 7, "tensile breaks", true}, {1, 8, "shear breaks", true}};
+  }
+  io::plot_csv(spec);
+  if (!ucs) {
+    io::PlotSpec d = spec;
+    d.png_path = stem + "_force_displacement.png";
+    d.title = "Brazilian: platen force against platen closure";
+    d.x_label = "closure / D [%]";
+    d.x_scale = 100.0;
+    d.series = {{2, 6, "force"}};
+    io::plot_csv(d);
+  }
+}
+
+}  // namespace
+
+void write_lab_result(const std::string& result_path, const LabConfig& config,
+                      const LabResult& r, const RunInfo& info) {
+  const std::string stem = stem_of(result_path);
+  const bool ucs = r.test == LabTest::kUcs;
+  io::write_file_atomically(stem + "_curve.csv", curve_csv(r));
+  io::write_file_atomically(stem + "_breaks.csv", breaks_csv(r));
+  if (config.output.plot) plot_curves(stem, r);
+  if (config.output.snapshot) {
+    if (r.peak_state.size())
+      io::write_particle_snapshot(stem + "_peak", r.peak_state,
+                                  fields_for(r, r.peak_state, r.curve[r.peak_index].time),
+                                  r.curve[r.peak_index].time);
+    io::write_particle_snapshot(stem + "_final", r.final_state,
+                                fields_for(r, r.final_state, r.curve.back().time), r.curve.back().time);
+  }
+
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::BeginMap;
+  y << YAML::Key << "test" << YAML::Value << (ucs ? "ucs" : "brazilian");
+  y << YAML::Key << "config" << YAML::Value << info.config_file;
+  if (ucs) {
+    y << YAML::Key << "E" << YAML::Value << r.E << YAML::Comment("Pa, gauge strain");
+    y << YAML::Key << "nu" << YAML::Value << r.nu;
+    y << YAML::Key << "sigma_c" << YAML::Value << r.sigma_c << YAML::Comment("Pa");
+    y << YAML::Key << "E_platen" << YAML::Value << r.E_platen << YAML::Comment("Pa, platen strain");
+    y << YAML::Key << "fit" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "stress_window" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << config.loading.fit_low << config.loading.fit_high << YAML::EndSeq
+      << YAML::Key << "samples" << YAML::Value << (r.fit_last - r.fit_first) << YAML::EndMap;
+  } else {
+    y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t << YAML::Comment("Pa, 2F/(pi D t)");
+    y << YAML::Key << "first_breaks_radius" << YAML::Value << r.first_breaks_radius
+      << YAML::Comment("mean rho/R of the first pre-peak breaks; uniform = 0.67");
+    y << YAML::Key << "prepeak_breaks_central_fraction" << YAML::Value
+      << r.prepeak_breaks_central_fraction << YAML::Comment("share within R/2; uniform = 0.25");
+  }
+  y << YAML::Key << "peak_force" << YAML::Value << r.peak_force << YAML::Comment("N");
+  y << YAML::Key << "peak_strain" << YAML::Value << r.peak_strain;
+  y << YAML::Key << "particles" << YAML::Value << r.particles;
+  y << YAML::Key << "bonds" << YAML::Value << r.bonds;
+  y << YAML::Key << "coordination_number" << YAML::Value << r.coordination;
+  y << YAML::Key << "broken_bonds" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "tensile" << YAML::Value << r.curve.back().tensile_breaks
+    << YAML::Key << "shear" << YAML::Value << r.curve.back().shear_breaks << YAML::EndMap;
+  y << YAML::Key << "steps" << YAML::Value << r.steps;
+  y << YAML::Key << "dt" << YAML::Value << r.dt << YAML::Comment("s");
+  y << YAML::Key << "dt_critical" << YAML::Value << r.dt_critical << YAML::Comment("s");
+  y << YAML::Key << "wall_seconds" << YAML::Value << r.wall_seconds;
+  y << YAML::Key << "setup_seconds" << YAML::Value << r.setup_seconds;
+  y << YAML::Key << "particle_steps_per_second" << YAML::Value
+    << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0);
+  y << YAML::Key << "neighbour_rebuilds" << YAML::Value << r.rebuilds;
+  y << YAML::Key << "stop_reason" << YAML::Value << r.stop_reason;
+  y << YAML::Key << "escaped_particles" << YAML::Value << r.escaped
+    << YAML::Comment("fragments frozen after leaving the domain");
+  y << YAML::Key << "threads" << YAML::Value << info.threads;
+  y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "shape" << YAML::Value << shape_name(r.container.shape)
+    << YAML::Key << "diameter" << YAML::Value << r.container.diameter
+    << YAML::Key << "width" << YAML::Value << r.container.width
+    << YAML::Key << "height" << YAML::Value << r.container.height
+    << YAML::Key << "mean_radius" << YAML::Value << r.mean_radius
+    << YAML::Key << "seed" << YAML::Value << config.specimen.seed
+    << YAML::Key << "porosity" << YAML::Value << r.packing.porosity
+    << YAML::Key << "mean_overlap" << YAML::Value << r.packing.mean_overlap
+    << YAML::Key << "max_overlap" << YAML::Value << r.packing.max_overlap
+    << YAML::Key << "residual_stress" << YAML::Value << r.residual_stress
+    << YAML::Comment("Pa, if the overlaps were unbonded; bonds are stress-free as made")
+    << YAML::Key << "generation_seconds" << YAML::Value << r.packing.generation_seconds
+    << YAML::Key << "from_cache" << YAML::Value << r.packing.from_cache << YAML::EndMap;
+  y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "local" << YAML::Value << config.kernel.local_damping
+    << YAML::Key << "viscous" << YAML::Value << config.kernel.viscous_damping << YAML::EndMap;
+  y << YAML::Key << "strain_rate" << YAML::Value << config.loading.strain_rate << YAML::Comment("1/s");
+  y << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
+  auto name = [](const std::string& p) { return fs::path(p).filename().string(); };
+  y << YAML::Key << "curve_csv" << YAML::Value << name(stem + "_curve.csv");
+  if (config.output.plot) y << YAML::Key << "curve_png" << YAML::Value << name(stem + "_curve.png");
+  y << YAML::Key << "breaks_csv" << YAML::Value << name(stem + "_breaks.csv");
+  if (config.output.snapshot) {
+    y << YAML::Key << "peak_xdmf" << YAML::Value << name(stem + "_peak.xdmf");
+    y << YAML::Key << "final_xdmf" << YAML::Value << name(stem + "_final.xdmf");
+  }
+  y << YAML::EndMap;
+  y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "rockdem" << YAML::Value << ROCKDEM_VERSION
+    << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT
+    << YAML::Key << "date" << YAML::Value << now_utc()
+    << YAML::Key << "command" << YAML::Value << info.command_line << YAML::EndMap;
+  y << YAML::EndMap;
+  io::write_file_atomically(result_path, std::string(y.c_str()) + "\n");
+}
+
+std::string summarize(const LabResult& r) {
+  std::ostringstream s;
+  s.precision(4);
+  if (r.test == LabTest::kUcs)
+    s << "UCS: E = " << r.E / 1e9 << " GPa, nu = " << r.nu << ", sigma_c = " << r.sigma_c / 1e6 << " MPa";
+  else
+    s << "Brazilian: sigma_t = " << r.sigma_t / 1e6 << " MPa (first breaks at rho/R = "
+      << r.first_breaks_radius << ")";
+  s << "  [" << r.particles << " particles, " << r.bonds << " bonds, " << r.steps << " steps, "
+    << r.wall_seconds << " s, "
+    << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0) / 1e6
+    << "e6 particle-steps/s]";
+  return s.str();
+}
+
+}  // namespace rockdem::calibrate

@@ -1,0 +1,24 @@
+#pragma once
+// Writes a laboratory result: RESULT.yaml (the contract later issues rely on), the curve as
+// CSV and PNG, bond breaks as CSV and PNG, particle states as HDF5 + XDMF. All atomic.
+#include <string>
+
+#include "calibrate/lab_config.hpp"
+#include "calibrate/lab_result.hpp"
+
+namespace rockdem::calibrate {
+
+struct RunInfo {
+  std::string config_file;
+  int threads = 1;
+  std::string command_line;
+};
+
+/// Writes everything next to result_path (files named after its stem).
+void write_lab_result(const std::string& result_path, const LabConfig& config,
+                      const LabResult& result, const RunInfo& info);
+
+/// A short human-readable table for the terminal.
+std::string summarize(const LabResult& result);
+
+}  // namespace rockdem::calibrate

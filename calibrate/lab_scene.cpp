@@ -1,0 +1,131 @@
+#include "calibrate/lab_scene.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "io/progress.hpp"
+#include "kernel/neighbor_list.hpp"
+
+namespace rockdem::calibrate {
+namespace {
+
+double residual_stress(const Packing& p, double k_n, double volume) {
+  double trace = 0.0;
+  for (auto [i, j] : kernel::close_pairs(p.position, p.radius, 0.0)) {
+    const double d = (p.position[j] - p.position[i]).norm();
+    trace += k_n * (p.radius[i] + p.radius[j] - d) * d;
+  }
+  return trace / (3.0 * volume);
+}
+
+}  // namespace
+
+LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result) {
+  const auto start = std::chrono::steady_clock::now();
+  LabScene scene;
+  scene.axis = axis;
+  scene.specimen = build_specimen(c.specimen, c.source);
+  const auto& packing = scene.specimen.packing;
+  kernel::Particles particles;
+  particles.reserve(packing.size());
+  double r_min = packing.radius[0];
+  Vec3 lo = packing.position[0], hi = lo;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    particles.add(packing.position[i], packing.radius[i], c.material.density);
+    r_min = std::min(r_min, packing.radius[i]);
+    lo = lo.cwiseMin(packing.position[i] - Vec3::Constant(packing.radius[i]));
+    hi = hi.cwiseMax(packing.position[i] + Vec3::Constant(packing.radius[i]));
+  }
+  kernel::SimulationOptions options = kernel_options(c);
+  options.skin = c.kernel.skin * r_min;
+  const Vec3 size = hi - lo;
+  options.domain = Eigen::AlignedBox3d(lo - size, hi + size);
+  options.freeze_escaped = true;  // fragments may fly off after failure
+  scene.simulation = std::make_unique<kernel::Simulation>(std::move(particles), options);
+  auto& sim = *scene.simulation;
+  sim.bond_neighbours(c.specimen.bond_gap);
+
+  scene.length = size[axis];
+  const double speed = c.loading.strain_rate * scene.length;
+  for (int side = 0; side < 2; ++side) {
+    kernel::Wall w;
+    const double sign = side == 0 ? 1.0 : -1.0;
+    w.normal = sign * Vec3::Unit(axis);
+    w.point = side == 0 ? lo : hi;
+    w.velocity = 0.5 * speed * w.normal;  // both platens close symmetrically
+    w.stiffness = c.loading.platen_stiffness;
+    w.shear_stiffness = c.loading.platen_stiffness * c.material.k_T / c.material.k_n;
+    w.friction = c.loading.platen_friction;
+    (side == 0 ? scene.lower : scene.upper) = sim.add_wall(w);
+  }
+  result->test = c.test;
+  result->container = scene.specimen.container;
+  result->mean_radius = scene.specimen.mean_radius;
+  result->packing = scene.specimen.report;
+  result->particles = static_cast<int>(packing.size());
+  result->bonds = sim.bond_count();
+  result->coordination = sim.coordination_number();
+  result->residual_stress = residual_stress(packing, c.material.k_n, scene.specimen.container.volume());
+  result->initial_position = packing.position;
+  result->setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return scene;
+}
+
+void run_loading(const LabConfig& c, LabScene& scene, const std::function<double(double)>& stress_of,
+                 const std::function<void(LabSample&)>& sample, LabResult* result) {
+  auto& sim = *scene.simulation;
+  const int axis = scene.axis;
+  const auto start = std::chrono::steady_clock::now();
+  sim.step();  // builds the lists and the time step
+  const double speed = c.loading.strain_rate * scene.length;
+  const double total_steps = c.loading.max_strain * scene.length / (speed * sim.time_step());
+  const long every = std::max(1L, static_cast<long>(total_steps / c.output.samples));
+  io::Progress progress(c.test == LabTest::kUcs ? "ucs" : "brazilian");
+  double peak = 0.0;
+  int tensile = 0, shear = 0;
+  std::size_t counted = 0;
+  for (;;) {
+    sim.run(every);
+    const auto& lower = sim.wall(scene.lower);
+    const auto& upper = sim.wall(scene.upper);
+    const double closure = (lower.displacement - upper.displacement)[axis];
+    const double force = 0.5 * (std::abs(lower.reaction[axis]) + std::abs(upper.reaction[axis]));
+    for (; counted < sim.breaks().size(); ++counted)
+      (sim.breaks()[counted].type == kernel::BondFailure::kTensile ? tensile : shear)++;
+    LabSample s{sim.time(), closure / scene.length, 0.0, 0.0, stress_of(force), force, tensile, shear};
+    sample(s);
+    result->curve.push_back(s);
+    if (s.stress > peak) {
+      peak = s.stress;
+      result->peak_index = result->curve.size() - 1;
+      if (c.output.snapshot) result->peak_state = sim.particles();
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "strain %.3f %%  stress %.2f MPa  peak %.2f MPa  broken %d  step %ld",
+                  100.0 * s.platen_strain, s.stress / 1e6, peak / 1e6, tensile + shear, sim.steps());
+    progress.update(line);
+    if (s.platen_strain >= c.loading.max_strain) {
+      result->stop_reason = "max_strain";
+      break;
+    }
+    if (tensile + shear > 0 && s.stress < c.loading.stop_fraction * peak) {
+      result->stop_reason = "post_peak";
+      break;
+    }
+  }
+  progress.finish();
+  result->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result->steps = sim.steps();
+  result->rebuilds = sim.rebuilds();
+  result->escaped = sim.escaped_count();
+  result->dt = sim.time_step();
+  result->dt_critical = sim.critical_time_step();
+  result->breaks = sim.breaks();
+  result->final_state = sim.particles();
+  const auto& peak_sample = result->curve[result->peak_index];
+  result->peak_force = peak_sample.force;
+  result->peak_strain = peak_sample.platen_strain;
+}
+
+}  // namespace rockdem::calibrate

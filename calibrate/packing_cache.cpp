@@ -1,0 +1,116 @@
+#include <H5Cpp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "calibrate/packing.hpp"
+#include "io/atomic_file.hpp"
+
+namespace rockdem::calibrate {
+namespace {
+
+// Bump when the generator changes, so stale packings are never reused.
+constexpr int kGeneratorVersion = 1;
+
+std::string cache_key(const Container& c, const RandomPackingOptions& o) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "rockdem-random-v" << kGeneratorVersion << " shape=" << shape_name(c.shape)
+    << " D=" << c.diameter << " W=" << c.width << " T=" << c.thickness << " H=" << c.height
+    << " flat=" << c.flat_angle << " ratio=" << o.radius_ratio << " phi=" << o.solid_fraction
+    << " seed=" << o.seed << " tol=" << o.overlap_tolerance << " steps=" << o.max_sweeps;
+  return s.str();
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
+bool load(const std::string& file, const std::string& key, Packing* p, PackingReport* report) {
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File f(file, H5F_ACC_RDONLY);
+    H5::Attribute a = f.openAttribute("key");
+    std::string stored;
+    a.read(a.getStrType(), stored);
+    if (stored != key) return false;
+    H5::DataSet pos = f.openDataSet("position"), rad = f.openDataSet("radius");
+    hsize_t dims[2];
+    pos.getSpace().getSimpleExtentDims(dims);
+    std::vector<double> flat(dims[0] * 3);
+    p->radius.resize(dims[0]);
+    pos.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
+    rad.read(p->radius.data(), H5::PredType::NATIVE_DOUBLE);
+    p->position.resize(dims[0]);
+    for (hsize_t i = 0; i < dims[0]; ++i) p->position[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+    double stats[3];
+    f.openAttribute("stats").read(H5::PredType::NATIVE_DOUBLE, stats);
+    report->porosity = stats[0];
+    report->mean_overlap = stats[1];
+    report->max_overlap = stats[2];
+    return true;
+  } catch (const H5::Exception&) {
+    return false;  // unreadable or foreign file: regenerate and overwrite
+  }
+}
+
+void store(const std::string& file, const std::string& key, const Packing& p, const PackingReport& r) {
+  const std::string tmp = io::temporary_path_for(file);
+  {
+    H5::H5File f(tmp, H5F_ACC_TRUNC);
+    H5::StrType type(H5::PredType::C_S1, key.size() + 1);
+    f.createAttribute("key", type, H5::DataSpace(H5S_SCALAR)).write(type, key.c_str());
+    const hsize_t three[1] = {3};
+    const double stats[3] = {r.porosity, r.mean_overlap, r.max_overlap};
+    f.createAttribute("stats", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, three))
+        .write(H5::PredType::NATIVE_DOUBLE, stats);
+    std::vector<double> flat;
+    for (const auto& x : p.position) flat.insert(flat.end(), {x[0], x[1], x[2]});
+    const hsize_t dims[2] = {p.size(), 3};
+    f.createDataSet("position", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims))
+        .write(flat.data(), H5::PredType::NATIVE_DOUBLE);
+    const hsize_t n[1] = {p.size()};
+    f.createDataSet("radius", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, n))
+        .write(p.radius.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  io::commit_temporary(tmp, file);
+}
+
+}  // namespace
+
+std::string packing_cache_folder() {
+  if (const char* env = std::getenv("ROCKDEM_CACHE"); env && *env) return env;
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/rockdem";
+  return ".rockdem-cache";
+}
+
+Packing cached_random_packing(const Container& c, const RandomPackingOptions& o,
+                              PackingReport* report) {
+  const std::string key = cache_key(c, o);
+  const std::string file = packing_cache_folder() + "/packing-" + fnv1a_hex(key) + ".h5";
+  Packing p;
+  PackingReport local;
+  if (std::filesystem::exists(file) && load(file, key, &p, &local)) {
+    local.from_cache = true;
+  } else {
+    p = generate_random_packing(c, o, &local);
+    try {
+      std::filesystem::create_directories(packing_cache_folder());
+      store(file, key, p, local);
+    } catch (const std::exception&) {
+      // A read-only cache only costs time; the packing itself is fine.
+    }
+  }
+  local.cache_file = file;
+  if (report) *report = local;
+  return p;
+}
+
+}  // namespace rockdem::calibrate

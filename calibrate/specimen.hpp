@@ -1,0 +1,30 @@
+#pragma once
+// A specimen: a packing in its container, in physical units, in spatial order.
+#include <string>
+
+#include "calibrate/lab_config.hpp"
+#include "calibrate/packing.hpp"
+
+namespace rockdem::calibrate {
+
+struct Specimen {
+  Container container;   ///< physical dimensions [m]
+  Packing packing;       ///< [m]
+  PackingReport report;
+  double mean_radius;    ///< [m]
+};
+
+/// Memory the kernel needs per particle, bonds and contacts included (measured: ~1.3 kB) [B].
+inline constexpr double kBytesPerParticle = 2048.0;
+
+/// Number of particles a random or lattice specimen will hold (before generating it).
+double estimate_particle_count(const SpecimenConfig& c);
+
+/// Generates (or reads from the cache, or imports) the specimen. Throws io::InputError if it
+/// would not fit in memory, naming the config file and key.
+Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file);
+
+/// Reorders spheres along a cell-ordered curve so neighbours sit close in memory.
+void sort_spatially(Packing& p);
+
+}  // namespace rockdem::calibrate

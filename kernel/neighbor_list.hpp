@@ -1,0 +1,66 @@
+#pragma once
+// Broad phase: a linked-cell grid to find close pairs in O(N), and the Verlet candidate list
+// (pairs within a skin) built from it. The list is rebuilt only when some sphere or wall has
+// moved more than half the skin since the last build, so between rebuilds no pair can come
+// into contact without being on the list.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "kernel/vec.hpp"
+
+namespace rockdem::kernel {
+
+class CellGrid {
+ public:
+  /// Bins spheres into cubic cells no smaller than cell_size [m].
+  CellGrid(std::span<const Vec3> position, double cell_size);
+
+  /// Calls f(i, j) once for every pair i < j whose centres are in neighbouring cells.
+  template <class F>
+  void for_each_nearby_pair(std::span<const Vec3> position, F&& f) const {
+    for (int i = 0; i < static_cast<int>(position.size()); ++i) for_each_nearby(position, i, f);
+  }
+
+  /// Calls f(i, j) for every j > i in the cells around i.
+  template <class F>
+  void for_each_nearby(std::span<const Vec3> position, int i, F&& f) const {
+    const auto c = cell_of(position[i]);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = c[2] + dz;
+      if (z < 0 || z >= dims_[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = c[1] + dy;
+        if (y < 0 || y >= dims_[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = c[0] + dx;
+          if (x < 0 || x >= dims_[0]) continue;
+          const int cell = (z * dims_[1] + y) * dims_[0] + x;
+          for (int k = start_[cell]; k < start_[cell + 1]; ++k)
+            if (sorted_[k] > i) f(i, sorted_[k]);
+        }
+      }
+    }
+  }
+
+ private:
+  std::array<int, 3> cell_of(const Vec3& x) const {
+    std::array<int, 3> c;
+    for (int d = 0; d < 3; ++d)
+      c[d] = std::clamp(static_cast<int>((x[d] - origin_[d]) / size_), 0, dims_[d] - 1);
+    return c;
+  }
+  Vec3 origin_;
+  double size_;
+  std::array<int, 3> dims_;
+  std::vector<int> start_;
+  std::vector<int> sorted_;
+};
+
+/// All pairs i < j with centre distance < r_i + r_j + margin [m], sorted by (i, j).
+std::vector<std::pair<int, int>> close_pairs(std::span<const Vec3> position,
+                                             std::span<const double> radius, double margin);
+
+}  // namespace rockdem::kernel

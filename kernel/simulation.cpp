@@ -1,0 +1,426 @@
+#include "kernel/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "kernel/neighbor_list.hpp"
+#include "kernel/time_step.hpp"
+
+namespace rockdem::kernel {
+
+void PairArrays::push(int a, int b, const Vec3& s) {
+  i.push_back(a);
+  j.push_back(b);
+  shear.push_back(s);
+}
+
+void PairArrays::resize_outputs() {
+  force.assign(size(), Vec3::Zero());
+  torque_i.assign(size(), Vec3::Zero());
+  torque_j.assign(size(), Vec3::Zero());
+}
+
+Simulation::Simulation(Particles particles, const SimulationOptions& options)
+    : particles_(std::move(particles)), options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  options_.bond.viscous_ratio = options_.viscous_damping;
+  contact_ = {options_.bond.k_n, options_.bond.k_T, options_.friction, options_.viscous_damping};
+  if (options_.skin <= 0.0) {
+    double r_min = particles_.size() ? particles_.radius[0] : 1.0;
+    for (double r : particles_.radius) r_min = std::min(r_min, r);
+    options_.skin = 0.3 * r_min;
+  }
+  bonded_to_.resize(particles_.size());
+}
+
+double Simulation::time_step() const { return dt_; }
+
+void Simulation::add_bond(int i, int j) {
+  if (i > j) std::swap(i, j);
+  const auto& p = particles_;
+  bonds_.push(i, j, Vec3::Zero());
+  bond_rest_.push_back((p.position[j] - p.position[i]).norm());
+  bond_reduced_mass_.push_back(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
+  bond_intact_.push_back(1);
+  bonded_to_[i].push_back(static_cast<int>(bonds_.size()) - 1);
+  bonded_to_[j].push_back(static_cast<int>(bonds_.size()) - 1);
+  ++intact_bonds_;
+  bond_gather_dirty_ = true;
+  needs_rebuild_ = true;
+}
+
+int Simulation::bond_neighbours(double gap_ratio) {
+  const auto& p = particles_;
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  int created = 0;
+  for (auto [i, j] : close_pairs(p.position, p.radius, gap_ratio * r_max)) {
+    const double gap = (p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
+    if (gap <= gap_ratio * 0.5 * (p.radius[i] + p.radius[j])) {
+      add_bond(i, j);
+      ++created;
+    }
+  }
+  return created;
+}
+
+int Simulation::add_wall(const Wall& wall) {
+  walls_.push_back(wall);
+  walls_.back().normal.normalize();
+  needs_rebuild_ = true;
+  return static_cast<int>(walls_.size()) - 1;
+}
+
+double Simulation::coordination_number() const {
+  return particles_.size() ? 2.0 * intact_bonds_ / static_cast<double>(particles_.size()) : 0.0;
+}
+
+void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
+                              std::vector<int>& entries) {
+  const std::size_t n = particles_.size();
+  start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    ++start[pairs.i[k] + 1];
+    ++start[pairs.j[k] + 1];
+  }
+  for (std::size_t a = 0; a < n; ++a) start[a + 1] += start[a];
+  entries.resize(start[n]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    entries[fill[pairs.i[k]]++] = static_cast<int>(2 * k);
+    entries[fill[pairs.j[k]]++] = static_cast<int>(2 * k + 1);
+  }
+}
+
+void Simulation::rebuild() {
+  const auto& p = particles_;
+  const double skin = options_.skin;
+  // Keep the shear history of pairs that stay on the list (both lists sorted by (i, j)).
+  PairArrays next;
+  std::size_t old = 0;
+  for (auto [i, j] : close_pairs(p.position, p.radius, skin)) {
+    bool bonded = false;
+    for (int b : bonded_to_[i])
+      if (bond_intact_[b] && (bonds_.i[b] == j || bonds_.j[b] == j)) bonded = true;
+    if (bonded) continue;
+    while (old < contacts_.size() &&
+           std::pair(contacts_.i[old], contacts_.j[old]) < std::pair(i, j))
+      ++old;
+    const bool kept = old < contacts_.size() && contacts_.i[old] == i && contacts_.j[old] == j;
+    next.push(i, j, kept ? contacts_.shear[old] : Vec3::Zero());
+  }
+  contacts_ = std::move(next);
+  contacts_.resize_outputs();
+  if (bonds_.force.size() != bonds_.size()) bonds_.resize_outputs();
+  contact_gather_dirty_ = true;
+
+  for (auto& w : walls_) {
+    std::vector<int> candidates;
+    std::vector<Vec3> shear;
+    std::size_t k = 0;
+    for (int a = 0; a < static_cast<int>(p.size()); ++a) {
+      if (w.distance(p.position[a]) - p.radius[a] >= skin) continue;
+      while (k < w.candidates.size() && w.candidates[k] < a) ++k;
+      const bool kept = k < w.candidates.size() && w.candidates[k] == a;
+      candidates.push_back(a);
+      shear.push_back(kept ? w.shear[k] : Vec3::Zero());
+    }
+    w.candidates = std::move(candidates);
+    w.shear = std::move(shear);
+    w.moved_since_rebuild.setZero();
+  }
+  position_at_rebuild_ = p.position;
+  max_displacement_ = 0.0;
+  needs_rebuild_ = false;
+  ++rebuilds_;
+  update_time_step();
+}
+
+void Simulation::update_time_step() {
+  std::vector<InteractionStiffness> list;
+  list.reserve(intact_bonds_ + contacts_.size());
+  const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bond_intact_[b]) list.push_back({bonds_.i[b], bonds_.j[b], k_n, k_T});
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    list.push_back({contacts_.i[c], contacts_.j[c], k_n, k_T});
+  for (const auto& w : walls_)
+    for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness});
+  const double omega = estimate_max_frequency(list, particles_.mass, particles_.inertia,
+                                              particles_.radius, options_.estimate);
+  dt_critical_ = kernel::critical_time_step(omega, options_.viscous_damping);
+  if (options_.fixed_time_step > 0.0)
+    dt_ = options_.fixed_time_step;
+  else if (std::isfinite(dt_critical_))
+    dt_ = options_.time_step_safety * dt_critical_;
+  else if (dt_ <= 0.0)
+    dt_ = 1e-6;  // nothing interacts yet: any step is stable; refined at the next rebuild
+}
+
+void Simulation::compute_bond_forces() {
+  const auto& p = particles_;
+  const auto n = static_cast<long>(bonds_.size());
+  bond_failure_.assign(n, 0);
+  const double dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < n; ++b) {
+    if (!bond_intact_[b]) continue;
+    const int i = bonds_.i[b], j = bonds_.j[b];
+    const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
+                                          p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                          p.angular_velocity[j]);
+    const auto r = bond_brittle_force(options_.bond, k, bond_rest_[b], bonds_.shear[b],
+                                      bond_reduced_mass_[b], dt);
+    bond_failure_[b] = static_cast<unsigned char>(r.failure);
+    const Vec3 lever = k.normal.cross(r.force_on_i);
+    bonds_.force[b] = r.force_on_i;
+    bonds_.torque_i[b] = k.arm_i * lever;
+    bonds_.torque_j[b] = k.arm_j * lever;
+  }
+}
+
+void Simulation::break_bonds() {
+  const auto& p = particles_;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (!bond_failure_[b]) continue;
+    const int i = bonds_.i[b], j = bonds_.j[b];
+    const Vec3 point =
+        p.position[i] + (p.position[j] - p.position[i]) * p.radius[i] / (p.radius[i] + p.radius[j]);
+    breaks_.push_back({time_, point, static_cast<BondFailure>(bond_failure_[b]), i, j});
+    bond_intact_[b] = 0;
+    --intact_bonds_;
+    bonds_.force[b].setZero();
+    bonds_.torque_i[b].setZero();
+    bonds_.torque_j[b].setZero();
+    // The pair now interacts by frictional contact; it must be on the contact list at once.
+    contacts_.push(i, j, Vec3::Zero());
+    contact_gather_dirty_ = true;
+  }
+  if (contact_gather_dirty_) contacts_.resize_outputs();
+}
+
+void Simulation::compute_contact_forces() {
+  const auto& p = particles_;
+  const auto n = static_cast<long>(contacts_.size());
+  const double dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    const int i = contacts_.i[c], j = contacts_.j[c];
+    const Vec3 d = p.position[j] - p.position[i];
+    const double reach = p.radius[i] + p.radius[j];
+    if (d.squaredNorm() >= reach * reach) {
+      contacts_.shear[c].setZero();
+      contacts_.force[c].setZero();
+      contacts_.torque_i[c].setZero();
+      contacts_.torque_j[c].setZero();
+      continue;
+    }
+    const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
+                                          p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                          p.angular_velocity[j]);
+    const double m = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+    const auto r = frictional_force(contact_, k, reach - k.distance, contacts_.shear[c], m, dt);
+    const Vec3 lever = k.normal.cross(r.force_on_i);
+    contacts_.force[c] = r.force_on_i;
+    contacts_.torque_i[c] = k.arm_i * lever;
+    contacts_.torque_j[c] = k.arm_j * lever;
+  }
+}
+
+void Simulation::gather_forces() {
+  if (bond_gather_dirty_) {
+    build_gather(bonds_, bond_gather_start_, bond_gather_);
+    bond_gather_dirty_ = false;
+  }
+  if (contact_gather_dirty_) {
+    build_gather(contacts_, contact_gather_start_, contact_gather_);
+    contact_gather_dirty_ = false;
+  }
+  auto& p = particles_;
+  const auto n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static)
+  for (long a = 0; a < n; ++a) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (int e = bond_gather_start_[a]; e < bond_gather_start_[a + 1]; ++e) {
+      const int k = bond_gather_[e] >> 1;
+      if (bond_gather_[e] & 1) {
+        f -= bonds_.force[k];
+        t += bonds_.torque_j[k];
+      } else {
+        f += bonds_.force[k];
+        t += bonds_.torque_i[k];
+      }
+    }
+    for (int e = contact_gather_start_[a]; e < contact_gather_start_[a + 1]; ++e) {
+      const int k = contact_gather_[e] >> 1;
+      if (contact_gather_[e] & 1) {
+        f -= contacts_.force[k];
+        t += contacts_.torque_j[k];
+      } else {
+        f += contacts_.force[k];
+        t += contacts_.torque_i[k];
+      }
+    }
+    p.force[a] = f;
+    p.torque[a] = t;
+  }
+}
+
+void Simulation::compute_wall_forces() {
+  auto& p = particles_;
+  const double dt = dt_;
+  for (auto& w : walls_) {
+    const FrictionalParams law{w.stiffness, w.shear_stiffness, w.friction,
+                               options_.viscous_damping};
+    const auto n = static_cast<long>(w.candidates.size());
+    std::vector<Vec3> on_sphere(n, Vec3::Zero());
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < n; ++c) {
+      const int a = w.candidates[c];
+      const double s = w.distance(p.position[a]);
+      PairKinematics k;
+      k.normal = -w.normal;
+      k.distance = s;
+      k.arm_i = s;
+      k.arm_j = 0.0;
+      k.relative_velocity =
+          w.velocity - p.velocity[a] - (s * p.angular_velocity[a]).cross(k.normal);
+      k.twist_rate = 0.0;  // the wall's shear spring lives in the wall's frame
+      const auto r = frictional_force(law, k, p.radius[a] - s, w.shear[c], p.mass[a], dt);
+      on_sphere[c] = r.force_on_i;
+      p.force[a] += r.force_on_i;
+      p.torque[a] += s * k.normal.cross(r.force_on_i);
+    }
+    Vec3 reaction = Vec3::Zero();
+    for (const auto& f : on_sphere) reaction -= f;  // fixed order: thread-count independent
+    w.reaction = reaction;
+  }
+}
+
+void Simulation::integrate() {
+  auto& p = particles_;
+  const double dt = dt_;
+  const double alpha = options_.local_damping;
+  const bool orient = options_.track_orientation;
+  const bool check_domain = !options_.domain.isEmpty();
+  const auto n = static_cast<long>(p.size());
+  double max_disp2 = 0.0;
+  long bad = n, outside = n;
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) reduction(min : bad, outside)
+  for (long a = 0; a < n; ++a) {
+    if (p.fixed[a]) continue;
+    Vec3 f = p.force[a], t = p.torque[a];
+    if (alpha > 0.0) {  // Cundall: oppose the sign of each velocity component
+      for (int d = 0; d < 3; ++d) {
+        const double v = p.velocity[a][d], w = p.angular_velocity[a][d];
+        f[d] -= alpha * std::abs(f[d]) * ((v > 0) - (v < 0));
+        t[d] -= alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
+      }
+    }
+    p.velocity[a] += f / p.mass[a] * dt;               // eqs. 3-4
+    p.position[a] += p.velocity[a] * dt;               // eq. 5
+    p.angular_velocity[a] += t / p.inertia[a] * dt;    // eqs. 6-7
+    const Vec3 dtheta = p.angular_velocity[a] * dt;    // eq. 8
+    p.total_rotation[a] += dtheta;
+    if (orient) {
+      const double angle = dtheta.norm();
+      if (angle > 0.0)
+        p.orientation[a] =
+            (Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle)) * p.orientation[a])
+                .normalized();
+    }
+    const bool finite = p.position[a].allFinite() && p.velocity[a].allFinite() &&
+                        p.angular_velocity[a].allFinite();
+    if (!finite) bad = std::min(bad, a);
+    if (check_domain && !options_.domain.contains(p.position[a])) outside = std::min(outside, a);
+    max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
+  }
+  if (bad < n) report_instability(static_cast<int>(bad), "has a non-finite state");
+  if (outside < n) {
+    if (!options_.freeze_escaped) report_instability(static_cast<int>(outside), "left the domain");
+    freeze_escaped();
+  }
+  max_displacement_ = std::sqrt(max_disp2);
+}
+
+void Simulation::freeze_escaped() {
+  auto& p = particles_;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if (p.fixed[a] || options_.domain.contains(p.position[a])) continue;
+    if (p.velocity[a].norm() > options_.escape_speed_limit)
+      report_instability(static_cast<int>(a), "left the domain implausibly fast");
+    p.fixed[a] = 1;
+    p.velocity[a].setZero();
+    p.angular_velocity[a].setZero();
+    ++escaped_;
+  }
+  if (escaped_ > options_.max_escaped_fraction * static_cast<double>(p.size()))
+    report_instability(static_cast<int>(p.size()) - 1, "is one of too many spheres leaving the domain");
+}
+
+void Simulation::report_instability(int a, const char* what) const {
+  const auto& p = particles_;
+  std::ostringstream s;
+  s << "instability at step " << steps_ << " (t = " << time_ << " s): particle " << a << ' '
+    << what << " (position "
+    << p.position[a].transpose() << ", speed " << p.velocity[a].norm() << " m/s). ";
+  if (dt_ > dt_critical_)
+    s << "Likely cause: the time step " << dt_ << " s exceeds the critical step " << dt_critical_
+      << " s; lower time_step.safety or remove time_step.fixed.";
+  else
+    s << "dt = " << dt_ << " s is below the critical estimate " << dt_critical_
+      << " s; likely cause: a very fast boundary or tool, or large initial overlaps.";
+  throw InstabilityError(s.str());
+}
+
+void Simulation::step() {
+  if (needs_rebuild_) rebuild();
+  compute_bond_forces();
+  break_bonds();
+  compute_contact_forces();
+  gather_forces();
+  compute_wall_forces();
+  integrate();
+  double wall_move = 0.0;
+  for (auto& w : walls_) {
+    const Vec3 d = w.velocity * dt_;
+    w.point += d;
+    w.displacement += d;
+    w.moved_since_rebuild += d;
+    wall_move = std::max(wall_move, w.moved_since_rebuild.norm());
+  }
+  time_ += dt_;
+  ++steps_;
+  if (2.0 * max_displacement_ > options_.skin || max_displacement_ + wall_move > options_.skin)
+    needs_rebuild_ = true;
+}
+
+void Simulation::run(long steps) {
+  for (long s = 0; s < steps; ++s) step();
+}
+
+double Simulation::bond_energy() const {
+  const auto& p = particles_;
+  double e = 0.0;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (!bond_intact_[b]) continue;
+    const double u = (p.position[bonds_.j[b]] - p.position[bonds_.i[b]]).norm() - bond_rest_[b];
+    e += bond_brittle_energy(options_.bond, u, bonds_.shear[b]);
+  }
+  return e;
+}
+
+int Simulation::touching_contacts() const {
+  const auto& p = particles_;
+  int n = 0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const double reach = p.radius[contacts_.i[c]] + p.radius[contacts_.j[c]];
+    if ((p.position[contacts_.j[c]] - p.position[contacts_.i[c]]).squaredNorm() < reach * reach)
+      ++n;
+  }
+  return n;
+}
+
+}  // namespace rockdem::kernel

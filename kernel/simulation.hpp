@@ -1,0 +1,135 @@
+#pragma once
+// The DEM engine: owns the particle arrays, the bond list, the frictional contact list, the
+// walls, and the loops that apply the pure laws to them and integrate in time
+// (central difference, seed paper eqs. 3-8).
+//
+// Forces are computed per interaction into per-interaction arrays and then gathered per
+// particle in a fixed order, so results are bit-identical for any thread count.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kernel/law_bond_brittle.hpp"
+#include "kernel/law_contact_frictional.hpp"
+#include "kernel/particles.hpp"
+#include "kernel/simulation_options.hpp"
+#include "kernel/wall.hpp"
+
+namespace rockdem::kernel {
+
+/// A broken bond, as recorded when it broke.
+struct BondBreak {
+  double time;        ///< [s]
+  Vec3 position;      ///< contact point [m]
+  BondFailure type;   ///< tensile (eq. 14) or shear (eq. 15)
+  int i, j;           ///< the two particles
+};
+
+/// Thrown when the integration blows up; the message names step, particle and likely cause.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Structure-of-arrays list of pairs with their persistent state.
+struct PairArrays {
+  std::vector<int> i, j;
+  std::vector<Vec3> shear;     ///< tangential displacement u_T [m]
+  std::vector<Vec3> force;     ///< force on i this step [N]
+  std::vector<Vec3> torque_i;  ///< torque on i this step [N m]
+  std::vector<Vec3> torque_j;  ///< torque on j this step [N m]
+  std::size_t size() const { return i.size(); }
+  void push(int a, int b, const Vec3& s);
+  void resize_outputs();
+};
+
+class Simulation {
+ public:
+  /// Throws std::invalid_argument naming the bad option.
+  Simulation(Particles particles, const SimulationOptions& options);
+
+  /// Bonds every pair whose surface gap is at most gap_ratio x the pair's mean radius.
+  /// Returns the number of bonds created.
+  int bond_neighbours(double gap_ratio);
+  /// Bonds i and j at their current distance (the bond is stress-free as created).
+  void add_bond(int i, int j);
+  /// Adds a wall and returns its index. Walls never bond.
+  int add_wall(const Wall& wall);
+
+  void step();
+  void run(long steps);
+
+  const Particles& particles() const { return particles_; }
+  /// Mutable access for boundary conditions; call invalidate() after moving particles.
+  Particles& particles() { return particles_; }
+  void invalidate() { needs_rebuild_ = true; }
+  Wall& wall(int k) { return walls_[k]; }
+  const Wall& wall(int k) const { return walls_[k]; }
+  int wall_count() const { return static_cast<int>(walls_.size()); }
+  const SimulationOptions& options() const { return options_; }
+
+  double time() const { return time_; }                ///< [s]
+  long steps() const { return steps_; }
+  double time_step() const;                            ///< dt in use [s]
+  double critical_time_step() const { return dt_critical_; }  ///< latest dt_cr estimate [s]
+  int rebuilds() const { return rebuilds_; }
+  int bond_count() const { return static_cast<int>(bonds_.size()); }
+  int intact_bond_count() const { return intact_bonds_; }
+  const std::vector<BondBreak>& breaks() const { return breaks_; }
+  /// Mean number of intact bonds per particle [-].
+  double coordination_number() const;
+  const PairArrays& bonds() const { return bonds_; }
+  const std::vector<unsigned char>& bond_intact() const { return bond_intact_; }
+  const std::vector<double>& bond_rest_length() const { return bond_rest_; }
+  /// Elastic energy in intact bonds [J].
+  double bond_energy() const;
+  /// Frictional contacts currently touching.
+  int touching_contacts() const;
+  /// Spheres frozen after leaving the domain (options.freeze_escaped).
+  int escaped_count() const { return escaped_; }
+
+ private:
+  void rebuild();
+  void update_time_step();
+  void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries);
+  void compute_bond_forces();
+  void break_bonds();
+  void compute_contact_forces();
+  void gather_forces();
+  void compute_wall_forces();
+  void integrate();
+  [[noreturn]] void report_instability(int particle, const char* what) const;
+  void freeze_escaped();
+
+  Particles particles_;
+  SimulationOptions options_;
+  FrictionalParams contact_{};
+  std::vector<Wall> walls_;
+
+  PairArrays bonds_;
+  std::vector<double> bond_rest_;
+  std::vector<double> bond_reduced_mass_;
+  std::vector<unsigned char> bond_intact_;
+  std::vector<unsigned char> bond_failure_;  // per step: BondFailure of each bond
+  std::vector<int> bond_gather_start_, bond_gather_;
+  std::vector<std::vector<int>> bonded_to_;  // per particle: bond indices (for exclusion)
+  int intact_bonds_ = 0;
+  bool bond_gather_dirty_ = true;
+
+  PairArrays contacts_;
+  std::vector<int> contact_gather_start_, contact_gather_;
+  bool contact_gather_dirty_ = true;
+
+  std::vector<Vec3> position_at_rebuild_;
+  std::vector<BondBreak> breaks_;
+  bool needs_rebuild_ = true;
+  double max_displacement_ = 0.0;
+  double dt_ = 0.0;
+  double dt_critical_ = 0.0;
+  double time_ = 0.0;
+  long steps_ = 0;
+  int rebuilds_ = 0;
+  int escaped_ = 0;
+};
+
+}  // namespace rockdem::kernel

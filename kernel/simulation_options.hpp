@@ -1,0 +1,47 @@
+#pragma once
+// Options of the DEM kernel, with documented defaults and a validation that names the bad
+// field (after Ceres's Solver::Options).
+#include <string>
+
+#include "kernel/law_bond_brittle.hpp"
+#include "kernel/vec.hpp"
+
+namespace rockdem::kernel {
+
+/// How omega_max of eq. (10) is estimated from the contact mass-spring systems.
+enum class TimeStepEstimate {
+  /// Default. Each interaction is a mass-spring system whose bodies carry only their share
+  /// m/Z (and J/Z) of mass, Z being the body's interaction count. By the element eigenvalue
+  /// theorem this bounds the true omega_max of the assembled linear system from above, so
+  /// safety <= 1 is stable for bonded elastic packings.
+  kElement,
+  /// The seed paper's literal estimate: full masses in each pair. Exact for two bodies,
+  /// too optimistic (unsafe) for dense packings; kept for comparison studies.
+  kPair,
+};
+
+struct SimulationOptions {
+  BondBrittleParams bond{0, 0, 0, 0, 0};  ///< k_n [N/m], k_T [N/m], R_n [N], R_T [N]
+  double friction = 0.5;          ///< Coulomb coefficient between spheres after debonding [-]
+  double local_damping = 0.7;     ///< Cundall local non-viscous damping alpha, [0, 1) [-]
+  double viscous_damping = 0.0;   ///< normal viscous contact damping, fraction of critical [0, 1] [-]
+  double time_step_safety = 0.8;  ///< dt = safety * dt_cr, (0, 2]; > 1 only for stability studies [-]
+  TimeStepEstimate estimate = TimeStepEstimate::kElement;
+  double fixed_time_step = 0.0;  ///< if > 0, used instead of the estimate (stability studies) [s]
+  double skin = 0.0;             ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
+  bool track_orientation = false;  ///< integrate quaternions as well as the rotation vector
+  /// Particles outside this box signal an instability [m]; an empty box disables the check.
+  Eigen::AlignedBox3d domain;
+  /// If true, a sphere leaving the domain is a fragment thrown off the specimen: it is frozen
+  /// (held, zero velocity) and counted instead of stopping the run. The run still stops as
+  /// unstable if more than max_escaped_fraction of the spheres escape, or one escapes faster
+  /// than escape_speed_limit [m/s], which no quasi-static test produces.
+  bool freeze_escaped = false;
+  double max_escaped_fraction = 0.01;  ///< [-]
+  double escape_speed_limit = 500.0;   ///< [m/s]
+
+  /// Returns true if valid; otherwise false with *error naming the field and its range.
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace rockdem::kernel

@@ -1,0 +1,48 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "calibrate/lab_config.hpp"
+#include "io/config_node.hpp"
+
+namespace rockdem::test_support {
+
+inline calibrate::LabConfig lab_config(const std::string& yaml, calibrate::LabTest test) {
+  return calibrate::read_lab_config(io::ConfigNode(YAML::Load(yaml), "<test>", ""), test);
+}
+
+/// A fresh folder under the build tree's temporary space.
+inline std::filesystem::path scratch(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("rockdem-test-" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+struct CommandResult {
+  int exit_code;
+  std::string output;
+};
+
+/// Runs the rockdem binary with arguments; returns its exit code and stderr+stdout.
+inline CommandResult run_rockdem(const std::string& args) {
+  const std::string cmd = std::string(ROCKDEM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace rockdem::test_support
+
+namespace ts = rockdem::test_support;

@@ -1,0 +1,107 @@
+// Virtual laboratory: UCS and Brazilian on small random specimens.
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "calibrate/lab_brazilian.hpp"
+#include "calibrate/lab_report.hpp"
+#include "calibrate/lab_ucs.hpp"
+#include "test_helpers.hpp"
+
+using namespace rockdem;
+using calibrate::LabTest;
+
+namespace {
+
+const std::string kMaterial =
+    "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: 2500 kg/m^3}\n";
+
+calibrate::LabConfig small_ucs(const std::string& extra = "") {
+  return ts::lab_config(kMaterial +
+                                 "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3}\n"
+                                 "loading: {strain_rate: 10}\n"
+                                 "output: {snapshot: false, plot: false}\n" + extra,
+                             LabTest::kUcs);
+}
+
+}  // namespace
+
+TEST(Lab, UcsReachesPostPeakWithPlausibleProperties) {
+  const auto r = calibrate::run_ucs(small_ucs());
+  EXPECT_EQ(r.stop_reason, "post_peak");
+  EXPECT_GT(r.particles, 500);
+  EXPECT_GT(r.coordination, 5.0);
+  EXPECT_GT(r.E, 1e9);
+  EXPECT_GT(r.nu, 0.05);
+  EXPECT_LT(r.nu, 0.45);
+  EXPECT_GT(r.sigma_c, 10e6);
+  EXPECT_GT(r.curve.back().tensile_breaks + r.curve.back().shear_breaks, 0);
+  EXPECT_LT(r.curve.back().stress, 0.7 * r.sigma_c + 1e-9);
+  EXPECT_GE(r.fit_last - r.fit_first, 10u);
+  EXPECT_LE(r.dt, 0.8 * r.dt_critical * (1 + 1e-12));
+}
+
+TEST(Lab, SameSeedSameResultAnyThreadCount) {
+  const auto config = small_ucs("");
+  omp_set_num_threads(1);
+  const auto a = calibrate::run_ucs(config);
+  omp_set_num_threads(2);
+  const auto b = calibrate::run_ucs(config);
+  ASSERT_EQ(a.curve.size(), b.curve.size());
+  for (std::size_t k = 0; k < a.curve.size(); ++k) EXPECT_EQ(a.curve[k].stress, b.curve[k].stress);
+  EXPECT_EQ(a.E, b.E);
+  EXPECT_EQ(a.sigma_c, b.sigma_c);
+  EXPECT_EQ(a.breaks.size(), b.breaks.size());
+  auto other = config;
+  other.specimen.seed = 4;
+  EXPECT_NE(calibrate::run_ucs(other).sigma_c, a.sigma_c);
+}
+
+TEST(Lab, ElasticPropertiesAreQuasiStatic) {
+  // Halving the default rate changes E and nu by well under 1 %.
+  auto fast = small_ucs("");
+  fast.loading.strain_rate = 2.5;
+  fast.loading.max_strain = 0.004;
+  auto slow = fast;
+  slow.loading.strain_rate = 1.25;
+  const auto a = calibrate::run_ucs(fast), b = calibrate::run_ucs(slow);
+  EXPECT_NEAR(a.E, b.E, 0.01 * b.E);
+  EXPECT_NEAR(a.nu, b.nu, 0.01);
+}
+
+TEST(Lab, BrazilianSplitsWithFiniteStrength) {
+  const auto config = ts::lab_config(
+      kMaterial +
+          "specimen: {shape: disc, diameter: 12 mm, height: 6 mm, radius: 0.5 mm, seed: 2}\n"
+          "loading: {strain_rate: 10, max_strain: 0.1}\n"
+          "output: {snapshot: false, plot: false}\n",
+      LabTest::kBrazilian);
+  const auto r = calibrate::run_brazilian(config);
+  EXPECT_EQ(r.stop_reason, "post_peak");
+  EXPECT_TRUE(std::isfinite(r.sigma_t));
+  EXPECT_GT(r.sigma_t, 1e6);
+  EXPECT_NEAR(r.sigma_t, 2 * r.peak_force / (M_PI * r.container.diameter * r.container.height), 1e-6 * r.sigma_t);
+  EXPECT_GT(r.breaks.size(), 0u);
+}
+
+TEST(Lab, ResultFilesAreComplete) {
+  auto config = small_ucs("");
+  config.loading.max_strain = 0.004;
+  config.output.snapshot = true;
+  const auto r = calibrate::run_ucs(config);
+  const auto dir = ts::scratch("lab-files");
+  const std::string path = (dir / "ucs.yaml").string();
+  calibrate::write_lab_result(path, config, r, {"<test>", 1, "test"});
+  const YAML::Node y = YAML::LoadFile(path);
+  for (const char* key : {"E", "nu", "sigma_c", "particles", "bonds", "steps", "dt", "wall_seconds", "files"})
+    EXPECT_TRUE(y[key].IsDefined()) << key;
+  EXPECT_NEAR(y["E"].as<double>(), r.E, 1e-9 * r.E);
+  EXPECT_EQ(y["particles"].as<int>(), r.particles);
+  for (const char* f : {"ucs_curve.csv", "ucs_breaks.csv", "ucs_final.h5", "ucs_final.xdmf", "ucs_peak.xdmf"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}

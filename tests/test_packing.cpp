@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cstdlib>
+
+#include "calibrate/packing.hpp"
+#include "calibrate/specimen.hpp"
+#include "io/errors.hpp"
+#include "kernel/neighbor_list.hpp"
+#include "test_helpers.hpp"
+
+using namespace rockdem;
+using namespace rockdem::calibrate;
+
+namespace {
+Container cylinder(double d) {
+  Container c;
+  c.shape = Shape::kCylinder;
+  c.diameter = d;
+  c.height = 2 * d;
+  return c;
+}
+}  // namespace
+
+TEST(Packing, RandomCylinderIsDenseAndIsotropic) {
+  RandomPackingOptions o;
+  PackingReport report;
+  const Packing p = generate_random_packing(cylinder(20.0), o, &report);
+  EXPECT_GT(p.size(), 1500u);
+  EXPECT_GT(report.porosity, 0.36);  // walls loosen a small specimen a little
+  EXPECT_LT(report.porosity, 0.42);
+  EXPECT_LT(report.max_overlap, 0.05);
+  const double r_min = 2.0 / 2.5, r_max = 1.5 * r_min;
+  for (double r : p.radius) {
+    EXPECT_GE(r, r_min - 1e-12);
+    EXPECT_LE(r, r_max + 1e-12);
+  }
+  // Fabric tensor of near-contact normals: isotropic packings give eigenvalues near 1/3.
+  Eigen::Matrix3d fabric = Eigen::Matrix3d::Zero();
+  int n = 0;
+  for (auto [i, j] : kernel::close_pairs(p.position, p.radius, 0.05)) {
+    const Vec3 d = (p.position[j] - p.position[i]).normalized();
+    fabric += d * d.transpose();
+    ++n;
+  }
+  fabric /= n;
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(fabric).eigenvalues();
+  EXPECT_GT(ev.minCoeff(), 0.28);
+  EXPECT_LT(ev.maxCoeff(), 0.39);
+  for (const auto& x : p.position) EXPECT_LE(std::hypot(x[0], x[1]), 10.0);
+}
+
+TEST(Packing, SeededAndReproducible) {
+  RandomPackingOptions o;
+  const Packing a = generate_random_packing(cylinder(10.0), o, nullptr);
+  const Packing b = generate_random_packing(cylinder(10.0), o, nullptr);
+  o.seed = 2;
+  const Packing c = generate_random_packing(cylinder(10.0), o, nullptr);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a.position[i], b.position[i]);
+  EXPECT_NE(a.position[0], c.position[0]);
+}
+
+TEST(Packing, CacheReusesAndScales) {
+  const auto dir = ts::scratch("cache");
+  setenv("ROCKDEM_CACHE", dir.c_str(), 1);
+  RandomPackingOptions o;
+  PackingReport first, second;
+  const Packing a = cached_random_packing(cylinder(12.0), o, &first);
+  const Packing b = cached_random_packing(cylinder(12.0), o, &second);
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_TRUE(second.from_cache);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a.position[i], b.position[i]);
+  // The same dimensionless packing serves any radius.
+  SpecimenConfig s;
+  s.container = cylinder(12e-3);
+  s.radius = 1e-3;
+  const Specimen big = build_specimen(s, "<test>");
+  s.container = cylinder(6e-3);
+  s.radius = 0.5e-3;
+  const Specimen small = build_specimen(s, "<test>");
+  EXPECT_TRUE(small.report.from_cache);
+  ASSERT_EQ(big.packing.size(), small.packing.size());
+  EXPECT_NEAR(big.packing.radius[7], 2.0 * small.packing.radius[7], 1e-15);
+}
+
+TEST(Packing, SimpleCubicFillsThePrism) {
+  Container c;
+  c.shape = Shape::kPrism;
+  c.width = 10.0;
+  c.height = 21.0;
+  Container fitted;
+  const Packing p = generate_simple_cubic(c, 1.0, &fitted);
+  EXPECT_EQ(p.size(), 5u * 5u * 10u);
+  EXPECT_DOUBLE_EQ(fitted.height, 20.0);
+}
+
+TEST(Packing, ImportsYadeTextExport) {
+  const auto dir = ts::scratch("import");
+  ts::write_text(dir / "pack.txt",
+                      "# x y z r clump\n"
+                      "0.0 0.0 0.0 0.001 -1\n"
+                      "0.002 0.0 0.0 0.001 -1\n"
+                      "\n"
+                      "0.001 0.0 0.0017 0.001 3\n");
+  SpecimenConfig s;
+  s.packing = PackingKind::kFile;
+  s.file = (dir / "pack.txt").string();
+  s.container.shape = Shape::kPrism;
+  const Specimen spec = build_specimen(s, "<test>");
+  ASSERT_EQ(spec.packing.size(), 3u);
+  EXPECT_NEAR(spec.container.height, 0.0037, 1e-12);  // platens at the extremes
+  double lowest = 1.0;
+  for (std::size_t i = 0; i < 3; ++i) lowest = std::min(lowest, spec.packing.position[i][2] - 0.001);
+  EXPECT_NEAR(lowest, 0.0, 1e-15);
+}
+
+TEST(Packing, BadPackingFilesNameTheLine) {
+  const auto dir = ts::scratch("badpack");
+  ts::write_text(dir / "bad.txt", "0 0 0 0.001\n0 0 x 0.001\n");
+  try {
+    read_packing_text((dir / "bad.txt").string());
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+  ts::write_text(dir / "short.txt", "0 0 0.001\n");
+  EXPECT_THROW(read_packing_text((dir / "short.txt").string()), io::InputError);
+  ts::write_text(dir / "neg.txt", "0 0 0 -1\n1 1 1 1\n");
+  EXPECT_THROW(read_packing_text((dir / "neg.txt").string()), io::InputError);
+  EXPECT_THROW(read_packing_text((dir / "missing.txt").string()), io::InputError);
+}

@@ -1,0 +1,186 @@
+// Two-particle analytic cases for the bond and contact laws, driven through the full kernel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kernel/simulation.hpp"
+
+using namespace rockdem::kernel;
+
+namespace {
+
+constexpr double kRadius = 1e-3, kDensity = 2500.0;
+constexpr double kKn = 1e6, kKt = 4e5, kRn = 50.0, kRt = 40.0;
+
+SimulationOptions options() {
+  SimulationOptions o;
+  o.bond = {kKn, kKt, kRn, kRt, 0.0};
+  o.friction = 0.5;
+  o.local_damping = 0.0;
+  o.viscous_damping = 0.0;
+  return o;
+}
+
+// Two touching spheres on the x axis; both held, so a test prescribes their motion exactly.
+Simulation held_pair(bool bonded, double overlap = 0.0) {
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(2 * kRadius - overlap, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  Simulation s(std::move(p), options());
+  if (bonded) s.add_bond(0, 1);
+  return s;
+}
+
+// Moves particle 1 by `velocity` for one step: the kernel sees that velocity, so the bond's
+// incremental shear integrates exactly the prescribed displacement.
+void drive(Simulation& s, const Vec3& velocity) {
+  s.particles().velocity[1] = velocity;
+  s.step();
+  s.particles().position[1] += velocity * s.time_step();
+}
+
+}  // namespace
+
+TEST(TwoParticle, BondStretchedBreaksInTensionAtRn) {
+  Simulation s = held_pair(true);
+  const Vec3 v(0.01, 0, 0);
+  double last_force = 0.0;
+  while (s.breaks().empty()) {
+    const double u = (s.particles().position[1] - s.particles().position[0]).norm() - 2 * kRadius;
+    drive(s, v);
+    if (!s.breaks().empty()) break;
+    last_force = s.particles().force[0].x();
+    EXPECT_NEAR(last_force, kKn * u, 1e-9 * kRn);  // eq. 12: F_n = k_n u_n, pulling 0 to 1
+    ASSERT_LT(s.steps(), 1000000);
+  }
+  EXPECT_EQ(s.breaks()[0].type, BondFailure::kTensile);
+  EXPECT_LE(last_force, kRn);
+  EXPECT_GT(last_force, kRn - kKn * v.x() * s.time_step() * 1.01);
+  EXPECT_EQ(s.intact_bond_count(), 0);
+  drive(s, v);  // broken and apart: no force at all
+  EXPECT_EQ(s.particles().force[0].norm(), 0.0);
+}
+
+TEST(TwoParticle, BondShearedBreaksAtRt) {
+  // Particle 1 orbits particle 0 at constant distance: pure tangential relative motion, so
+  // u_n = 0 and |u_T| is the arc length travelled.
+  Simulation s = held_pair(true);
+  const double rate = 2.0, d = 2 * kRadius;
+  double angle = 0.0, arc = 0.0;
+  while (s.breaks().empty()) {
+    auto& p = s.particles();
+    p.velocity[1] = d * rate * Vec3(-std::sin(angle), std::cos(angle), 0);
+    s.step();
+    if (!s.breaks().empty()) break;
+    arc += d * rate * s.time_step();
+    angle += rate * s.time_step();
+    p.position[1] = d * Vec3(std::cos(angle), std::sin(angle), 0);
+    const Vec3 f = p.force[0];
+    EXPECT_NEAR(f.norm(), kKt * arc, 1e-9 * kRt);  // eq. 13, and F_n = 0
+    ASSERT_LT(s.steps(), 1000000);
+  }
+  EXPECT_EQ(s.breaks()[0].type, BondFailure::kShear);
+  EXPECT_NEAR(kKt * arc, kRt, kKt * d * rate * s.time_step() * 1.01);
+}
+
+TEST(TwoParticle, RotationShearsTheBond) {
+  Simulation s = held_pair(true);
+  const double w = 5.0;  // particle 0 spins about z; its contact point moves along +y
+  s.particles().angular_velocity[0] = Vec3(0, 0, w);
+  s.run(100);
+  const double arm = kRadius;  // equal spheres: the contact point is half-way
+  const double shear = arm * w * s.time();
+  const Vec3 f = s.particles().force[0];
+  // Relative velocity of 1's contact point with respect to 0's is -arm w y, so u_T = -arm w t y
+  // and the spring pulls 0 along -y, the way its surface is moving away from.
+  EXPECT_NEAR(f.y(), -kKt * shear, 1e-6 * std::abs(kKt * shear));
+  EXPECT_NEAR(s.particles().torque[0].z(), -arm * kKt * shear, 1e-6 * arm * kKt * shear);
+  EXPECT_NEAR(s.particles().torque[1].z(), -arm * kKt * shear, 1e-6 * arm * kKt * shear);
+}
+
+TEST(TwoParticle, CoulombSlipAfterDebonding) {
+  const double overlap = 1e-6, mu = 0.5;
+  Simulation s = held_pair(false, overlap);
+  const Vec3 v(0, 0, 0.001);
+  double z = 0.0;
+  bool slid = false;
+  for (int k = 0; k < 20000; ++k) {
+    drive(s, v);
+    z += v.z() * s.time_step();
+    const auto& p = s.particles();
+    // The force was computed before this step's move: use the geometry of that moment.
+    const Vec3 then = p.position[1] - v * s.time_step() - p.position[0];
+    const Vec3 n = then.normalized();
+    const double delta_then = 2 * kRadius - then.norm();
+    const Vec3 f = p.force[0];
+    const double normal = -f.dot(n);
+    const double tangential = (f + normal * n).norm();
+    EXPECT_NEAR(normal, kKn * delta_then, 1e-6 * kKn * overlap);
+    if (kKt * z < mu * normal * 0.999) {
+      EXPECT_NEAR(tangential, kKt * z, 2e-3 * kKt * z);
+    } else if (kKt * z > mu * normal * 1.001) {
+      EXPECT_NEAR(tangential, mu * normal, 1e-9 * normal);  // Coulomb: |F_T| = mu F_n
+      slid = true;
+    }
+  }
+  EXPECT_TRUE(slid);
+}
+
+TEST(TwoParticle, ContactIsCompressionOnly) {
+  Simulation s = held_pair(false, 0.0);
+  drive(s, Vec3(0.01, 0, 0));
+  s.step();
+  EXPECT_EQ(s.particles().force[0].norm(), 0.0);
+}
+
+namespace {
+
+struct Oscillation {
+  double period;
+  double max_energy_error;
+};
+
+// Free bonded pair, particle 1 launched along the axis: undamped normal oscillation.
+Oscillation oscillate(double speed, int periods) {
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
+  p.velocity[1] = Vec3(speed, 0, 0);
+  SimulationOptions o = options();
+  o.bond.R_n = o.bond.R_T = 1e12;
+  o.time_step_safety = 0.05;
+  Simulation s(std::move(p), o);
+  s.add_bond(0, 1);
+  std::vector<double> crossings;
+  double previous = 0.0, worst = 0.0, e0 = -1.0;
+  while (crossings.size() < static_cast<std::size_t>(2 * periods + 1)) {
+    // The step takes x(n), v(n-1/2) to x(n+1), v(n+1/2): energy at n uses the mean velocity.
+    const double potential = s.bond_energy();
+    const auto before = s.particles().velocity;
+    s.step();
+    double kinetic = 0.0;
+    for (int k = 0; k < 2; ++k)
+      kinetic += 0.5 * s.particles().mass[k] *
+                 (0.5 * (before[k] + s.particles().velocity[k])).squaredNorm();
+    const double e = kinetic + potential;
+    if (e0 < 0.0) e0 = e;
+    worst = std::max(worst, std::abs(e - e0) / e0);
+    const double u = (s.particles().position[1] - s.particles().position[0]).norm() - 2 * kRadius;
+    if ((previous < 0.0) != (u < 0.0) && s.steps() > 1) crossings.push_back(s.time());
+    previous = u;
+  }
+  return {(crossings.back() - crossings.front()) / periods, worst};
+}
+
+}  // namespace
+
+TEST(TwoParticle, OscillationPeriodAndEnergy) {
+  const double m = kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
+  const double exact = 2.0 * std::numbers::pi * std::sqrt(0.5 * m / kKn);  // reduced mass m/2
+  const Oscillation o = oscillate(0.01, 10);
+  EXPECT_NEAR(o.period, exact, 2e-3 * exact);
+  // Central difference conserves a shadow energy: an O((omega dt)^2) wobble, no drift.
+  EXPECT_LT(o.max_energy_error, 5e-3);
+}
