@@ -27,6 +27,9 @@ LabResult run_brazilian(const LabConfig& config) {
     double sum = 0.0;
     for (std::size_t k = 0; k < first; ++k) sum += rho[k];
     result.first_breaks_radius = sum / first;
+    std::size_t first_central = 0;
+    for (std::size_t k = 0; k < first; ++k) first_central += rho[k] < 0.5;
+    result.first_breaks_central_fraction = static_cast<double>(first_central) / first;
     std::size_t central = 0;
     for (double r : rho) central += r < 0.5;
     result.prepeak_breaks_central_fraction = static_cast<double>(central) / rho.size();

@@ -86,6 +86,24 @@ void plot_curves(const std::string& stem, const LabResult& r) {
   }
   io::plot_csv(spec);
   if (!ucs) {
+    // Where bonds broke before and after the peak, seen along the disc axis.
+    io::PlotSpec m;
+    m.csv_path = stem + "_breaks.csv";
+    m.png_path = stem + "_breaks.png";
+    m.title = "Brazilian: bond breaks seen along the disc axis (platens at top and bottom)";
+    m.x_label = "x [mm]";
+    m.y_label = "y [mm]";
+    m.equal_axes = true;
+    const std::string half = std::to_string(0.55e3 * r.container.diameter);
+    m.x_range = m.y_range = "-" + half + ":" + half;
+    std::ostringstream tp;
+    tp.precision(12);
+    tp << r.curve[r.peak_index].time;
+    const std::string before = "($1 <= " + tp.str() + " ? $3*1e3 : 1/0)";
+    const std::string after = "($1 > " + tp.str() + " ? $3*1e3 : 1/0)";
+    m.series = {{2, 3, "after the peak", false, "($2*1e3)", after, true},
+                {2, 3, "before the peak", false, "($2*1e3)", before, true}};
+    io::plot_csv(m);
     io::PlotSpec d = spec;
     d.png_path = stem + "_force_displacement.png";
     d.title = "Brazilian: platen force against platen closure";
@@ -132,6 +150,8 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
     y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t << YAML::Comment("Pa, 2F/(pi D t)");
     y << YAML::Key << "first_breaks_radius" << YAML::Value << r.first_breaks_radius
       << YAML::Comment("mean rho/R of the first pre-peak breaks; uniform = 0.67");
+    y << YAML::Key << "first_breaks_central_fraction" << YAML::Value
+      << r.first_breaks_central_fraction << YAML::Comment("share of those within R/2; uniform = 0.25");
     y << YAML::Key << "prepeak_breaks_central_fraction" << YAML::Value
       << r.prepeak_breaks_central_fraction << YAML::Comment("share within R/2; uniform = 0.25");
   }
@@ -178,6 +198,8 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
   y << YAML::Key << "curve_csv" << YAML::Value << name(stem + "_curve.csv");
   if (config.output.plot) y << YAML::Key << "curve_png" << YAML::Value << name(stem + "_curve.png");
   y << YAML::Key << "breaks_csv" << YAML::Value << name(stem + "_breaks.csv");
+  if (config.output.plot && !ucs)
+    y << YAML::Key << "breaks_png" << YAML::Value << name(stem + "_breaks.png");
   if (config.output.snapshot) {
     y << YAML::Key << "peak_xdmf" << YAML::Value << name(stem + "_peak.xdmf");
     y << YAML::Key << "final_xdmf" << YAML::Value << name(stem + "_final.xdmf");

@@ -49,7 +49,9 @@ struct LabResult {
   /// Brazilian: mean distance from the disc axis of the first tenth of the pre-peak breaks,
   /// over R (a uniform spread over the disc gives 2/3).
   double first_breaks_radius = kNaN;
+  double first_breaks_central_fraction = kNaN;    ///< share of that first tenth within R/2
   double prepeak_breaks_central_fraction = kNaN;  ///< share of pre-peak breaks within R/2
+  ///< (a uniform spread over the disc puts 0.25 within R/2)
 
   Container container;
   double mean_radius = 0;

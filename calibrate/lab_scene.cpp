@@ -87,6 +87,7 @@ void run_loading(const LabConfig& c, LabScene& scene, const std::function<double
   std::size_t counted = 0;
   for (;;) {
     sim.run(every);
+    sim.check_energy_balance();
     const auto& lower = sim.wall(scene.lower);
     const auto& upper = sim.wall(scene.upper);
     const double closure = (lower.displacement - upper.displacement)[axis];

@@ -22,13 +22,21 @@ bool plot_csv(const PlotSpec& spec) {
   bool right = false;
   for (const auto& s : spec.series) right |= s.right_axis;
   if (right) g << "set y2label '" << spec.y2_label << "'\nset y2tics\nset ytics nomirror\n";
+  if (spec.equal_axes) g << "set size ratio -1\n";
+  if (!spec.x_range.empty()) g << "set xrange [" << spec.x_range << "]\n";
+  if (!spec.y_range.empty()) g << "set yrange [" << spec.y_range << "]\n";
   g << "plot ";
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const auto& s = spec.series[k];
     const double ys = s.right_axis ? spec.y2_scale : spec.y_scale;
-    g << (k ? ", " : "") << "'" << spec.csv_path << "' skip 1 using ($" << s.x_column << "*"
-      << spec.x_scale << "):($" << s.y_column << "*" << ys << ") with lines lw 2 title '"
-      << s.title << "'" << (s.right_axis ? " axes x1y2" : "");
+    std::ostringstream x, y;
+    x << "($" << s.x_column << "*" << spec.x_scale << ")";
+    y << "($" << s.y_column << "*" << ys << ")";
+    g << (k ? ", " : "") << "'" << spec.csv_path << "' skip 1 using "
+      << (s.x_expression.empty() ? x.str() : s.x_expression) << ":"
+      << (s.y_expression.empty() ? y.str() : s.y_expression)
+      << (s.points ? " with points pt 7 ps 0.6" : " with lines lw 2") << " title '" << s.title
+      << "'" << (s.right_axis ? " axes x1y2" : "");
   }
   g << "\n";
   FILE* pipe = popen("gnuplot 2>/dev/null", "w");

@@ -383,9 +383,11 @@ void Simulation::step() {
   gather_forces();
   compute_wall_forces();
   integrate();
+  if (initial_kinetic_ < 0.0) initial_kinetic_ = particles_.kinetic_energy();
   double wall_move = 0.0;
   for (auto& w : walls_) {
     const Vec3 d = w.velocity * dt_;
+    boundary_work_ -= w.reaction.dot(d);  // the wall pushes the spheres with -reaction
     w.point += d;
     w.displacement += d;
     w.moved_since_rebuild += d;
@@ -395,6 +397,23 @@ void Simulation::step() {
   ++steps_;
   if (2.0 * max_displacement_ > options_.skin || max_displacement_ + wall_move > options_.skin)
     needs_rebuild_ = true;
+}
+
+void Simulation::check_energy_balance() {
+  const double kinetic = particles_.kinetic_energy();
+  const double budget = std::max(0.0, initial_kinetic_) + std::max(0.0, boundary_work_);
+  if (kinetic <= 1.1 * budget + 1e-30) return;
+  std::ostringstream s;
+  s << "instability at step " << steps_ << " (t = " << time_ << " s): the kinetic energy "
+    << kinetic << " J exceeds the initial kinetic energy plus the work done by the boundaries ("
+    << budget << " J). Likely cause: ";
+  if (dt_ > dt_critical_)
+    s << "the time step " << dt_ << " s exceeds the critical step " << dt_critical_
+      << " s; lower time_step.safety or remove time_step.fixed.";
+  else
+    s << "a very fast boundary or large initial overlaps (dt = " << dt_ << " s, estimated "
+      << "critical " << dt_critical_ << " s).";
+  throw InstabilityError(s.str());
 }
 
 void Simulation::run(long steps) {

@@ -85,6 +85,12 @@ class Simulation {
   double bond_energy() const;
   /// Frictional contacts currently touching.
   int touching_contacts() const;
+  /// Work done on the spheres by the moving walls since the start [J].
+  double boundary_work() const { return boundary_work_; }
+  /// Throws InstabilityError if the kinetic energy exceeds the initial kinetic energy plus the
+  /// boundary work: without a source of energy, that only happens when the integration is
+  /// unstable. Costs O(N); call it every few hundred steps.
+  void check_energy_balance();
   /// Spheres frozen after leaving the domain (options.freeze_escaped).
   int escaped_count() const { return escaped_; }
 
@@ -130,6 +136,8 @@ class Simulation {
   long steps_ = 0;
   int rebuilds_ = 0;
   int escaped_ = 0;
+  double boundary_work_ = 0.0;
+  double initial_kinetic_ = -1.0;
 };
 
 }  // namespace rockdem::kernel

@@ -105,3 +105,29 @@ TEST(Lab, ResultFilesAreComplete) {
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+TEST(Lab, BrazilianFailureStartsAtTheCentreWhenShearIsStronger) {
+  // With R_T = 3 R_n the bonded assembly's shear strength exceeds the stress concentration
+  // under the 20-degree flats: the damage before the peak gathers in the centre (a uniform
+  // spread would put 25 % of it within R/2). With R_T = R_n it gathers under the flats.
+  const auto config = ts::lab_config(
+      "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 258 N, friction: 0.5, density: 2500 kg/m^3}\n"
+      "specimen: {shape: disc, diameter: 20 mm, height: 10 mm, radius: 0.5 mm, seed: 1}\n"
+      "loading: {strain_rate: 10, max_strain: 0.1}\n"
+      "output: {snapshot: false, plot: false}\n",
+      LabTest::kBrazilian);
+  const auto r = calibrate::run_brazilian(config);
+  EXPECT_GT(r.prepeak_breaks_central_fraction, 0.5);
+}
+
+TEST(Lab, UnstableTimeStepInAPackingIsDetected) {
+  auto config = small_ucs("");
+  config.kernel.time_step_safety = 1.9;
+  config.kernel.local_damping = 0.0;
+  try {
+    calibrate::run_ucs(config);
+    FAIL() << "dt = 1.9 dt_cr must be caught";
+  } catch (const kernel::InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds the critical step"), std::string::npos) << e.what();
+  }
+}
