@@ -84,4 +84,6 @@ target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOU
                                                  ROCKDEM_BINARY="$<TARGET_FILE:rockdem>")
 add_dependencies(rockdem_tests rockdem)
 include(GoogleTest)
-gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache")
+# ctest runs tests side by side (-j): one OpenMP thread each avoids oversubscribing the cores.
+gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                     "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache;OMP_NUM_THREADS=1")

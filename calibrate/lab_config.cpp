@@ -77,7 +77,7 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   return c;
 }
 
-LoadingConfig read_loading(const ConfigNode& l, LabTest test, const MaterialConfig& m) {
+LoadingConfig read_loading(const ConfigNode& l, const MaterialConfig& m) {
   l.allow_keys({"strain_rate", "max_strain", "stop_fraction", "platen_friction",
                 "platen_stiffness", "fit_low", "fit_high"});
   LoadingConfig c;
@@ -111,7 +111,7 @@ LabConfig read_lab_config(const ConfigNode& root, LabTest test) {
   if (!root.has("specimen")) root.fail("specimen", "is missing (packing, shape, diameter, radius, ...)");
   c.material = read_material(root.section("material"));
   c.specimen = read_specimen(root.section("specimen"), test);
-  c.loading = read_loading(root.section("loading"), test, c.material);
+  c.loading = read_loading(root.section("loading"), c.material);
 
   const ConfigNode damping = root.section("damping");
   damping.allow_keys({"local", "viscous"});

@@ -60,6 +60,23 @@ std::string now_utc() {
   return buffer;
 }
 
+io::PlotSeries line(int x, int y, const char* title, bool right_axis = false) {
+  io::PlotSeries s;
+  s.x_column = x;
+  s.y_column = y;
+  s.title = title;
+  s.right_axis = right_axis;
+  return s;
+}
+
+io::PlotSeries points(const char* title, std::string x, std::string y) {
+  io::PlotSeries s = line(0, 0, title);
+  s.x_expression = std::move(x);
+  s.y_expression = std::move(y);
+  s.points = true;
+  return s;
+}
+
 void plot_curves(const std::string& stem, const LabResult& r) {
   const bool ucs = r.test == LabTest::kUcs;
   io::PlotSpec spec;
@@ -72,9 +89,9 @@ void plot_curves(const std::string& stem, const LabResult& r) {
     spec.y2_label = "broken bonds";
     spec.x_scale = 100.0;
     spec.y_scale = 1e-6;
-    spec.series = {{3, 5, "axial strain (gauge)"}, {4, 5, "lateral strain (gauge)"},
-                   {2, 5, "platen strain"}, {2, 7, "tensile breaks vs platen strain", true},
-                   {2, 8, "shear breaks vs platen strain", true}};
+    spec.series = {line(3, 5, "axial strain (gauge)"), line(4, 5, "lateral strain (gauge)"),
+                   line(2, 5, "platen strain"), line(2, 7, "tensile breaks vs platen strain", true),
+                   line(2, 8, "shear breaks vs platen strain", true)};
   } else {
     spec.title = "Brazilian: platen force against time";
     spec.x_label = "time [ms]";
@@ -82,7 +99,8 @@ void plot_curves(const std::string& stem, const LabResult& r) {
     spec.y2_label = "broken bonds";
     spec.x_scale = 1e3;
     spec.y_scale = 1e-3;
-    spec.series = {{1, 6, "force"}, {1, 7, "tensile breaks", true}, {1, 8, "shear breaks", true}};
+    spec.series = {line(1, 6, "force"), line(1, 7, "tensile breaks", true),
+                   line(1, 8, "shear breaks", true)};
   }
   io::plot_csv(spec);
   if (!ucs) {
@@ -101,15 +119,15 @@ void plot_curves(const std::string& stem, const LabResult& r) {
     tp << r.curve[r.peak_index].time;
     const std::string before = "($1 <= " + tp.str() + " ? $3*1e3 : 1/0)";
     const std::string after = "($1 > " + tp.str() + " ? $3*1e3 : 1/0)";
-    m.series = {{2, 3, "after the peak", false, "($2*1e3)", after, true},
-                {2, 3, "before the peak", false, "($2*1e3)", before, true}};
+    m.series = {points("after the peak", "($2*1e3)", after),
+                points("before the peak", "($2*1e3)", before)};
     io::plot_csv(m);
     io::PlotSpec d = spec;
     d.png_path = stem + "_force_displacement.png";
     d.title = "Brazilian: platen force against platen closure";
     d.x_label = "closure / D [%]";
     d.x_scale = 100.0;
-    d.series = {{2, 6, "force"}};
+    d.series = {line(2, 6, "force")};
     io::plot_csv(d);
   }
 }

@@ -8,7 +8,6 @@
 #include "kernel/time_step.hpp"
 
 namespace rockdem::kernel {
-
 void PairArrays::push(int a, int b, const Vec3& s) {
   i.push_back(a);
   j.push_back(b);
@@ -164,7 +163,7 @@ void Simulation::compute_bond_forces() {
   const auto n = static_cast<long>(bonds_.size());
   bond_failure_.assign(n, 0);
   const double dt = dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
   for (long b = 0; b < n; ++b) {
     if (!bond_intact_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
@@ -205,7 +204,7 @@ void Simulation::compute_contact_forces() {
   const auto& p = particles_;
   const auto n = static_cast<long>(contacts_.size());
   const double dt = dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
   for (long c = 0; c < n; ++c) {
     const int i = contacts_.i[c], j = contacts_.j[c];
     const Vec3 d = p.position[j] - p.position[i];
@@ -240,7 +239,7 @@ void Simulation::gather_forces() {
   }
   auto& p = particles_;
   const auto n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
   for (long a = 0; a < n; ++a) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = bond_gather_start_[a]; e < bond_gather_start_[a + 1]; ++e) {
@@ -276,7 +275,7 @@ void Simulation::compute_wall_forces() {
                                options_.viscous_damping};
     const auto n = static_cast<long>(w.candidates.size());
     std::vector<Vec3> on_sphere(n, Vec3::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
     for (long c = 0; c < n; ++c) {
       const int a = w.candidates[c];
       const double s = w.distance(p.position[a]);
@@ -308,7 +307,8 @@ void Simulation::integrate() {
   const auto n = static_cast<long>(p.size());
   double max_disp2 = 0.0;
   long bad = n, outside = n;
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) reduction(min : bad, outside)
+#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold) \
+    reduction(max : max_disp2) reduction(min : bad, outside)
   for (long a = 0; a < n; ++a) {
     if (p.fixed[a]) continue;
     Vec3 f = p.force[a], t = p.torque[a];

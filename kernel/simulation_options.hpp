@@ -30,6 +30,9 @@ struct SimulationOptions {
   double fixed_time_step = 0.0;  ///< if > 0, used instead of the estimate (stability studies) [s]
   double skin = 0.0;             ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
   bool track_orientation = false;  ///< integrate quaternions as well as the rotation vector
+  /// Loops over fewer items than this run on one thread: a parallel region costs microseconds,
+  /// more than a few thousand pair updates. Results do not depend on it.
+  long parallel_threshold = 4096;
   /// Particles outside this box signal an instability [m]; an empty box disables the check.
   Eigen::AlignedBox3d domain;
   /// If true, a sphere leaving the domain is a fragment thrown off the specimen: it is frozen

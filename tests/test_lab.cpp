@@ -45,7 +45,8 @@ TEST(Lab, UcsReachesPostPeakWithPlausibleProperties) {
 }
 
 TEST(Lab, SameSeedSameResultAnyThreadCount) {
-  const auto config = small_ucs("");
+  auto config = small_ucs("");
+  config.kernel.parallel_threshold = 0;  // exercise the parallel loops even on a small specimen
   omp_set_num_threads(1);
   const auto a = calibrate::run_ucs(config);
   omp_set_num_threads(2);
