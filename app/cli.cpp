@@ -27,15 +27,20 @@ std::string usage(const std::string& command) {
       "  --threads N        OpenMP threads (results are identical for any N)\n"
       "  -h, --help         this help\n";
   if (command == "ucs")
-    return "usage: rockdem ucs CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] [--threads N]\n"
-           "Virtual unconfined compression test: E, nu, sigma_c and the stress-strain curves.\n" + common;
+    return "usage: rockdem ucs CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] "
+           "[--threads N]\n"
+           "Virtual unconfined compression test: E, nu, sigma_c and the stress-strain curves.\n" +
+           common;
   if (command == "brazilian")
-    return "usage: rockdem brazilian CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] [--threads N]\n"
-           "Virtual Brazilian test: sigma_t = 2F/(pi D t) and the force-time curve.\n" + common;
+    return "usage: rockdem brazilian CONFIG.yaml [-o RESULT.yaml] [--set key=value ...] [--seed N] "
+           "[--threads N]\n"
+           "Virtual Brazilian test: sigma_t = 2F/(pi D t) and the force-time curve.\n" +
+           common;
   if (command == "bench")
     return "usage: rockdem bench [CONFIG.yaml] [--set key=value ...] [--threads N]\n"
            "Runs a UCS to post-peak (default: a 5,000-sphere sandstone cylinder) and reports\n"
-           "particle-steps per second and the whole-test time. Writes nothing.\n" + common;
+           "particle-steps per second and the whole-test time. Writes nothing.\n" +
+           common;
   return "usage: rockdem COMMAND [options]\n"
          "commands:\n"
          "  ucs CONFIG.yaml         virtual unconfined compression test\n"
@@ -59,11 +64,13 @@ CommandLine parse_command_line(int argc, char** argv) {
     return c;
   }
   if (c.command != "ucs" && c.command != "brazilian" && c.command != "bench")
-    throw io::InputError("command line: unknown command '" + c.command + "' (ucs, brazilian, bench)");
+    throw io::InputError("command line: unknown command '" + c.command +
+                         "' (ucs, brazilian, bench)");
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= argc) throw io::InputError(std::string("command line: ") + flag + " needs a value");
+      if (k + 1 >= argc)
+        throw io::InputError(std::string("command line: ") + flag + " needs a value");
       return argv[++k];
     };
     if (a == "-h" || a == "--help") {

@@ -8,14 +8,14 @@
 namespace rockdem::app {
 
 struct CommandLine {
-  std::string command;                 ///< ucs | brazilian | bench
-  std::string config;                  ///< CONFIG.yaml
-  std::string output;                  ///< -o RESULT.yaml
+  std::string command;                                    ///< ucs | brazilian | bench
+  std::string config;                                     ///< CONFIG.yaml
+  std::string output;                                     ///< -o RESULT.yaml
   std::vector<std::pair<std::string, std::string>> sets;  ///< --set key=value
-  std::optional<long> seed;            ///< --seed N
-  int threads = 0;                     ///< --threads N (0: OpenMP default)
+  std::optional<long> seed;                               ///< --seed N
+  int threads = 0;                                        ///< --threads N (0: OpenMP default)
   bool help = false;
-  std::string joined;                  ///< the whole command line, for provenance
+  std::string joined;  ///< the whole command line, for provenance
 };
 
 /// Throws io::InputError on a malformed command line.

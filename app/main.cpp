@@ -24,9 +24,9 @@ output: {snapshot: false, plot: false}
 )";
 
 io::ConfigNode load_config(const app::CommandLine& cl) {
-  io::ConfigNode root = cl.config.empty()
-                            ? io::ConfigNode(YAML::Load(kBenchConfig), "<built-in bench config>", "")
-                            : io::ConfigNode::load_file(cl.config);
+  io::ConfigNode root =
+      cl.config.empty() ? io::ConfigNode(YAML::Load(kBenchConfig), "<built-in bench config>", "")
+                        : io::ConfigNode::load_file(cl.config);
   for (const auto& [key, value] : cl.sets) root.set(key, value);
   if (cl.seed) root.set("specimen.seed", std::to_string(*cl.seed));
   return root;
@@ -48,12 +48,13 @@ int run(const app::CommandLine& cl) {
   if (cl.command == "bench") {
     std::printf("bench: %d particles, %d bonds, %ld steps, %d thread(s)\n", result.particles,
                 result.bonds, result.steps, threads);
-    std::printf("bench: whole test %.2f s (set-up %.2f s, packing %s), %.3g particle-steps/s, "
-                "%.3g bond-steps/s\n",
-                result.wall_seconds + result.setup_seconds, result.setup_seconds,
-                result.packing.from_cache ? "cached" : "generated",
-                result.particles * static_cast<double>(result.steps) / result.wall_seconds,
-                result.bonds * static_cast<double>(result.steps) / result.wall_seconds);
+    std::printf(
+        "bench: whole test %.2f s (set-up %.2f s, packing %s), %.3g particle-steps/s, "
+        "%.3g bond-steps/s\n",
+        result.wall_seconds + result.setup_seconds, result.setup_seconds,
+        result.packing.from_cache ? "cached" : "generated",
+        result.particles * static_cast<double>(result.steps) / result.wall_seconds,
+        result.bonds * static_cast<double>(result.steps) / result.wall_seconds);
     std::printf("bench: E = %.4g GPa, nu = %.3f, sigma_c = %.4g MPa (stop: %s)\n", result.E / 1e9,
                 result.nu, result.sigma_c / 1e6, result.stop_reason.c_str());
     return 0;

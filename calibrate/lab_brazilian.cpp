@@ -23,7 +23,8 @@ LabResult run_brazilian(const LabConfig& config) {
   for (const auto& b : result.breaks)
     if (b.time <= peak_time) rho.push_back(std::hypot(b.position[0], b.position[1]) / (0.5 * D));
   if (!rho.empty()) {
-    const std::size_t first = std::max<std::size_t>(std::min<std::size_t>(5, rho.size()), rho.size() / 10);
+    const std::size_t first =
+        std::max<std::size_t>(std::min<std::size_t>(5, rho.size()), rho.size() / 10);
     double sum = 0.0;
     for (std::size_t k = 0; k < first; ++k) sum += rho[k];
     result.first_breaks_radius = sum / first;

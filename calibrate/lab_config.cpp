@@ -43,7 +43,8 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
     s.fail("shape", "the Brazilian test needs shape: disc");
   if (c.packing == PackingKind::kFile) {
     c.file = s.path_text("file");
-    if (!std::filesystem::is_regular_file(c.file)) s.fail("file", "packing file '" + c.file + "' not found");
+    if (!std::filesystem::is_regular_file(c.file))
+      s.fail("file", "packing file '" + c.file + "' not found");
   }
   const bool round = k.shape == Shape::kCylinder || k.shape == Shape::kDisc;
   const bool from_file = c.packing == PackingKind::kFile;
@@ -51,7 +52,8 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
     k.diameter = from_file ? 0.0 : s.quantity("diameter", dim::kLength, Range::positive());
   } else if (!from_file) {
     k.width = s.quantity("width", dim::kLength, Range::positive());
-    k.thickness = k.shape == Shape::kBox ? s.quantity("thickness", dim::kLength, Range::positive()) : k.width;
+    k.thickness =
+        k.shape == Shape::kBox ? s.quantity("thickness", dim::kLength, Range::positive()) : k.width;
   }
   if (!from_file) {
     const double base = round ? k.diameter : k.width;
@@ -62,13 +64,14 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   k.flat_angle = k.shape == Shape::kDisc ? flat_deg * std::numbers::pi / 180.0 : 0.0;
   if (!from_file) {
     c.radius = s.quantity("radius", dim::kLength, Range::positive());
-    const double smallest = std::min({round ? k.diameter : k.width,
-                                      k.shape == Shape::kBox ? k.thickness : 1e300, k.height});
+    const double smallest = std::min(
+        {round ? k.diameter : k.width, k.shape == Shape::kBox ? k.thickness : 1e300, k.height});
     if (c.radius * 8.0 > smallest)
       s.fail("radius", "a radius of " + std::to_string(c.radius) +
                            " m leaves fewer than 4 particles across the specimen (smallest "
-                           "dimension " + std::to_string(smallest) + " m); allowed: radius <= " +
-                           std::to_string(smallest / 8.0) + " m");
+                           "dimension " +
+                           std::to_string(smallest) +
+                           " m); allowed: radius <= " + std::to_string(smallest / 8.0) + " m");
   }
   c.radius_ratio = s.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
   c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
@@ -78,13 +81,13 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
 }
 
 LoadingConfig read_loading(const ConfigNode& l, const MaterialConfig& m) {
-  l.allow_keys({"strain_rate", "max_strain", "stop_fraction", "platen_friction",
+  l.allow_keys({"strain_rate", "max_strain", "stop_fraction", "approach_factor", "platen_friction",
                 "platen_stiffness", "fit_low", "fit_high"});
   LoadingConfig c;
-  c.strain_rate = l.quantity("strain_rate", dim::kRate, Range::open(0.0, 1e4),
-                             2.5);
+  c.strain_rate = l.quantity("strain_rate", dim::kRate, Range::open(0.0, 1e4), 2.5);
   c.max_strain = l.number("max_strain", Range::open(0.0, 0.5), 0.1);
   c.stop_fraction = l.number("stop_fraction", Range::open(0.0, 1.0), 0.7);
+  c.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), 1.0);
   c.platen_friction = l.number("platen_friction", Range::closed(0.0, 10.0), 0.0);
   c.platen_stiffness = l.quantity("platen_stiffness", dim::kStiffness, Range::positive(), m.k_n);
   c.fit_low = l.number("fit_low", Range::closed(0.0, 0.9), 0.1);
@@ -103,12 +106,15 @@ kernel::SimulationOptions kernel_options(const LabConfig& c) {
 }
 
 LabConfig read_lab_config(const ConfigNode& root, LabTest test) {
-  root.allow_keys({"material", "specimen", "loading", "damping", "time_step", "neighbor", "output"});
+  root.allow_keys(
+      {"material", "specimen", "loading", "damping", "time_step", "neighbor", "output"});
   LabConfig c;
   c.source = root.file();
   c.test = test;
-  if (!root.has("material")) root.fail("material", "is missing (k_n, k_T, R_n, R_T, friction, density)");
-  if (!root.has("specimen")) root.fail("specimen", "is missing (packing, shape, diameter, radius, ...)");
+  if (!root.has("material"))
+    root.fail("material", "is missing (k_n, k_T, R_n, R_T, friction, density)");
+  if (!root.has("specimen"))
+    root.fail("specimen", "is missing (packing, shape, diameter, radius, ...)");
   c.material = read_material(root.section("material"));
   c.specimen = read_specimen(root.section("specimen"), test);
   c.loading = read_loading(root.section("loading"), c.material);

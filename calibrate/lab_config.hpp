@@ -13,31 +13,34 @@ namespace rockdem::calibrate {
 enum class LabTest { kUcs, kBrazilian };
 
 struct MaterialConfig {
-  double k_n = 0;        ///< bond/contact normal stiffness [N/m]
-  double k_T = 0;        ///< bond/contact tangential stiffness [N/m]
-  double R_n = 0;        ///< bond tensile strength [N]
-  double R_T = 0;        ///< bond shear strength [N]
-  double friction = 0.5; ///< sphere-sphere Coulomb coefficient after debonding [-]
-  double density = 0;    ///< particle density [kg/m^3]
+  double k_n = 0;         ///< bond/contact normal stiffness [N/m]
+  double k_T = 0;         ///< bond/contact tangential stiffness [N/m]
+  double R_n = 0;         ///< bond tensile strength [N]
+  double R_T = 0;         ///< bond shear strength [N]
+  double friction = 0.5;  ///< sphere-sphere Coulomb coefficient after debonding [-]
+  double density = 0;     ///< particle density [kg/m^3]
 };
 
 enum class PackingKind { kRandom, kSimpleCubic, kFile };
 
 struct SpecimenConfig {
   PackingKind packing = PackingKind::kRandom;
-  std::string file;              ///< packing: file, 'x y z r' rows [m]
-  Container container;           ///< physical dimensions [m]
-  double radius = 0;             ///< mean particle radius [m]
-  double radius_ratio = 1.5;     ///< r_max / r_min [-]
+  std::string file;           ///< packing: file, 'x y z r' rows [m]
+  Container container;        ///< physical dimensions [m]
+  double radius = 0;          ///< mean particle radius [m]
+  double radius_ratio = 1.5;  ///< r_max / r_min [-]
   std::uint64_t seed = 1;
   double bond_gap = 0.1;         ///< bond pairs whose gap <= bond_gap x mean pair radius [-]
   double solid_fraction = 0.61;  ///< target 1 - porosity of random packings [-]
 };
 
 struct LoadingConfig {
-  double strain_rate = 0;        ///< platen closure speed / specimen length [1/s]
-  double max_strain = 0;         ///< stop at this platen strain [-]
-  double stop_fraction = 0.7;    ///< stop once past the peak and below this fraction of it [-]
+  double strain_rate = 0;      ///< platen closure speed / specimen length [1/s]
+  double max_strain = 0;       ///< stop at this platen strain [-]
+  double stop_fraction = 0.7;  ///< stop once past the peak and below this fraction of it [-]
+  /// Until the first bond breaks the platens close this many times faster: the elastic
+  /// branch does not depend on the rate, damage does [-]; 1 disables.
+  double approach_factor = 1.0;
   double platen_friction = 0.0;  ///< sphere-platen Coulomb coefficient [-]
   double platen_stiffness = 0;   ///< sphere-platen normal stiffness [N/m]; default k_n
   double fit_low = 0.1;          ///< E and nu are fitted between these fractions of the peak
@@ -45,9 +48,9 @@ struct LoadingConfig {
 };
 
 struct OutputConfig {
-  bool snapshot = true;   ///< HDF5 + XDMF particle states at the peak and at the end
-  bool plot = true;       ///< PNG plots of the curves
-  int samples = 2000;     ///< approximate number of curve points
+  bool snapshot = true;  ///< HDF5 + XDMF particle states at the peak and at the end
+  bool plot = true;      ///< PNG plots of the curves
+  int samples = 2000;    ///< approximate number of curve points
 };
 
 struct LabConfig {

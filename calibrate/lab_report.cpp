@@ -25,7 +25,8 @@ std::string stem_of(const std::string& path) {
 std::string curve_csv(const LabResult& r) {
   std::ostringstream s;
   s.precision(10);
-  s << "time_s,platen_strain,axial_strain,lateral_strain,stress_Pa,force_N,tensile_breaks,shear_breaks\n";
+  s << "time_s,platen_strain,axial_strain,lateral_strain,stress_Pa,force_N,tensile_breaks,shear_"
+       "breaks\n";
   for (const auto& c : r.curve)
     s << c.time << ',' << c.platen_strain << ',' << c.axial_strain << ',' << c.lateral_strain << ','
       << c.stress << ',' << c.force << ',' << c.tensile_breaks << ',' << c.shear_breaks << '\n';
@@ -38,8 +39,8 @@ std::string breaks_csv(const LabResult& r) {
   s << "time_s,x_m,y_m,z_m,type,i,j\n";
   for (const auto& b : r.breaks)
     s << b.time << ',' << b.position[0] << ',' << b.position[1] << ',' << b.position[2] << ','
-      << (b.type == kernel::BondFailure::kTensile ? "tensile" : "shear") << ',' << b.i << ','
-      << b.j << '\n';
+      << (b.type == kernel::BondFailure::kTensile ? "tensile" : "shear") << ',' << b.i << ',' << b.j
+      << '\n';
   return s.str();
 }
 
@@ -49,7 +50,8 @@ io::SnapshotFields fields_for(const LabResult& r, const kernel::Particles& p, do
   for (const auto& b : r.breaks)
     if (b.time <= time) ++f.broken_bonds[b.i], ++f.broken_bonds[b.j];
   f.displacement.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) f.displacement[i] = p.position[i] - r.initial_position[i];
+  for (std::size_t i = 0; i < p.size(); ++i)
+    f.displacement[i] = p.position[i] - r.initial_position[i];
   return f;
 }
 
@@ -134,8 +136,8 @@ void plot_curves(const std::string& stem, const LabResult& r) {
 
 }  // namespace
 
-void write_lab_result(const std::string& result_path, const LabConfig& config,
-                      const LabResult& r, const RunInfo& info) {
+void write_lab_result(const std::string& result_path, const LabConfig& config, const LabResult& r,
+                      const RunInfo& info) {
   const std::string stem = stem_of(result_path);
   const bool ucs = r.test == LabTest::kUcs;
   io::write_file_atomically(stem + "_curve.csv", curve_csv(r));
@@ -147,7 +149,8 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
                                   fields_for(r, r.peak_state, r.curve[r.peak_index].time),
                                   r.curve[r.peak_index].time);
     io::write_particle_snapshot(stem + "_final", r.final_state,
-                                fields_for(r, r.final_state, r.curve.back().time), r.curve.back().time);
+                                fields_for(r, r.final_state, r.curve.back().time),
+                                r.curve.back().time);
   }
 
   YAML::Emitter y;
@@ -160,16 +163,17 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
     y << YAML::Key << "nu" << YAML::Value << r.nu;
     y << YAML::Key << "sigma_c" << YAML::Value << r.sigma_c << YAML::Comment("Pa");
     y << YAML::Key << "E_platen" << YAML::Value << r.E_platen << YAML::Comment("Pa, platen strain");
-    y << YAML::Key << "fit" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "stress_window" << YAML::Value << YAML::Flow << YAML::BeginSeq
-      << config.loading.fit_low << config.loading.fit_high << YAML::EndSeq
-      << YAML::Key << "samples" << YAML::Value << (r.fit_last - r.fit_first) << YAML::EndMap;
+    y << YAML::Key << "fit" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "stress_window" << YAML::Value << YAML::Flow << YAML::BeginSeq << config.loading.fit_low
+      << config.loading.fit_high << YAML::EndSeq << YAML::Key << "samples" << YAML::Value
+      << (r.fit_last - r.fit_first) << YAML::EndMap;
   } else {
     y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t << YAML::Comment("Pa, 2F/(pi D t)");
     y << YAML::Key << "first_breaks_radius" << YAML::Value << r.first_breaks_radius
       << YAML::Comment("mean rho/R of the first pre-peak breaks; uniform = 0.67");
     y << YAML::Key << "first_breaks_central_fraction" << YAML::Value
-      << r.first_breaks_central_fraction << YAML::Comment("share of those within R/2; uniform = 0.25");
+      << r.first_breaks_central_fraction
+      << YAML::Comment("share of those within R/2; uniform = 0.25");
     y << YAML::Key << "prepeak_breaks_central_fraction" << YAML::Value
       << r.prepeak_breaks_central_fraction << YAML::Comment("share within R/2; uniform = 0.25");
   }
@@ -178,9 +182,9 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
   y << YAML::Key << "particles" << YAML::Value << r.particles;
   y << YAML::Key << "bonds" << YAML::Value << r.bonds;
   y << YAML::Key << "coordination_number" << YAML::Value << r.coordination;
-  y << YAML::Key << "broken_bonds" << YAML::Value << YAML::Flow << YAML::BeginMap
-    << YAML::Key << "tensile" << YAML::Value << r.curve.back().tensile_breaks
-    << YAML::Key << "shear" << YAML::Value << r.curve.back().shear_breaks << YAML::EndMap;
+  y << YAML::Key << "broken_bonds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "tensile" << YAML::Value << r.curve.back().tensile_breaks << YAML::Key << "shear"
+    << YAML::Value << r.curve.back().shear_breaks << YAML::EndMap;
   y << YAML::Key << "steps" << YAML::Value << r.steps;
   y << YAML::Key << "dt" << YAML::Value << r.dt << YAML::Comment("s");
   y << YAML::Key << "dt_critical" << YAML::Value << r.dt_critical << YAML::Comment("s");
@@ -193,24 +197,22 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
   y << YAML::Key << "escaped_particles" << YAML::Value << r.escaped
     << YAML::Comment("fragments frozen after leaving the domain");
   y << YAML::Key << "threads" << YAML::Value << info.threads;
-  y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "shape" << YAML::Value << shape_name(r.container.shape)
-    << YAML::Key << "diameter" << YAML::Value << r.container.diameter
-    << YAML::Key << "width" << YAML::Value << r.container.width
-    << YAML::Key << "height" << YAML::Value << r.container.height
-    << YAML::Key << "mean_radius" << YAML::Value << r.mean_radius
-    << YAML::Key << "seed" << YAML::Value << config.specimen.seed
-    << YAML::Key << "porosity" << YAML::Value << r.packing.porosity
-    << YAML::Key << "mean_overlap" << YAML::Value << r.packing.mean_overlap
-    << YAML::Key << "max_overlap" << YAML::Value << r.packing.max_overlap
+  y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap << YAML::Key << "shape"
+    << YAML::Value << shape_name(r.container.shape) << YAML::Key << "diameter" << YAML::Value
+    << r.container.diameter << YAML::Key << "width" << YAML::Value << r.container.width << YAML::Key
+    << "height" << YAML::Value << r.container.height << YAML::Key << "mean_radius" << YAML::Value
+    << r.mean_radius << YAML::Key << "seed" << YAML::Value << config.specimen.seed << YAML::Key
+    << "porosity" << YAML::Value << r.packing.porosity << YAML::Key << "mean_overlap" << YAML::Value
+    << r.packing.mean_overlap << YAML::Key << "max_overlap" << YAML::Value << r.packing.max_overlap
     << YAML::Key << "residual_stress" << YAML::Value << r.residual_stress
     << YAML::Comment("Pa, if the overlaps were unbonded; bonds are stress-free as made")
-    << YAML::Key << "generation_seconds" << YAML::Value << r.packing.generation_seconds
-    << YAML::Key << "from_cache" << YAML::Value << r.packing.from_cache << YAML::EndMap;
-  y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap
-    << YAML::Key << "local" << YAML::Value << config.kernel.local_damping
-    << YAML::Key << "viscous" << YAML::Value << config.kernel.viscous_damping << YAML::EndMap;
-  y << YAML::Key << "strain_rate" << YAML::Value << config.loading.strain_rate << YAML::Comment("1/s");
+    << YAML::Key << "generation_seconds" << YAML::Value << r.packing.generation_seconds << YAML::Key
+    << "from_cache" << YAML::Value << r.packing.from_cache << YAML::EndMap;
+  y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "local"
+    << YAML::Value << config.kernel.local_damping << YAML::Key << "viscous" << YAML::Value
+    << config.kernel.viscous_damping << YAML::EndMap;
+  y << YAML::Key << "strain_rate" << YAML::Value << config.loading.strain_rate
+    << YAML::Comment("1/s");
   y << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
   auto name = [](const std::string& p) { return fs::path(p).filename().string(); };
   y << YAML::Key << "curve_csv" << YAML::Value << name(stem + "_curve.csv");
@@ -223,11 +225,10 @@ void write_lab_result(const std::string& result_path, const LabConfig& config,
     y << YAML::Key << "final_xdmf" << YAML::Value << name(stem + "_final.xdmf");
   }
   y << YAML::EndMap;
-  y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "rockdem" << YAML::Value << ROCKDEM_VERSION
-    << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT
-    << YAML::Key << "date" << YAML::Value << now_utc()
-    << YAML::Key << "command" << YAML::Value << info.command_line << YAML::EndMap;
+  y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "rockdem"
+    << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT
+    << YAML::Key << "date" << YAML::Value << now_utc() << YAML::Key << "command" << YAML::Value
+    << info.command_line << YAML::EndMap;
   y << YAML::EndMap;
   io::write_file_atomically(result_path, std::string(y.c_str()) + "\n");
 }
@@ -236,13 +237,15 @@ std::string summarize(const LabResult& r) {
   std::ostringstream s;
   s.precision(4);
   if (r.test == LabTest::kUcs)
-    s << "UCS: E = " << r.E / 1e9 << " GPa, nu = " << r.nu << ", sigma_c = " << r.sigma_c / 1e6 << " MPa";
+    s << "UCS: E = " << r.E / 1e9 << " GPa, nu = " << r.nu << ", sigma_c = " << r.sigma_c / 1e6
+      << " MPa";
   else
-    s << "Brazilian: sigma_t = " << r.sigma_t / 1e6 << " MPa (first breaks at rho/R = "
-      << r.first_breaks_radius << ")";
+    s << "Brazilian: sigma_t = " << r.sigma_t / 1e6
+      << " MPa (first breaks at rho/R = " << r.first_breaks_radius << ")";
   s << "  [" << r.particles << " particles, " << r.bonds << " bonds, " << r.steps << " steps, "
     << r.wall_seconds << " s, "
-    << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0) / 1e6
+    << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0) /
+           1e6
     << "e6 particle-steps/s]";
   return s.str();
 }

@@ -44,7 +44,8 @@ struct LabResult {
   double wall_seconds = 0;         ///< time stepping only [s]
   double setup_seconds = 0;        ///< packing, bonding [s]
   std::string stop_reason;
-  int escaped = 0;  ///< fragments frozen after leaving the domain
+  int escaped = 0;                    ///< fragments frozen after leaving the domain
+  double approach_end_strain = kNaN;  ///< platen strain where the fast approach ended [-]
 
   /// Brazilian: mean distance from the disc axis of the first tenth of the pre-peak breaks,
   /// over R (a uniform spread over the disc gives 2/3).

@@ -3,12 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "io/progress.hpp"
 #include "kernel/neighbor_list.hpp"
 
 namespace rockdem::calibrate {
 namespace {
+
+constexpr double kRampTransits = 5.0;
 
 double residual_stress(const Packing& p, double k_n, double volume) {
   double trace = 0.0;
@@ -47,13 +50,12 @@ LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result) {
   sim.bond_neighbours(c.specimen.bond_gap);
 
   scene.length = size[axis];
-  const double speed = c.loading.strain_rate * scene.length;
   for (int side = 0; side < 2; ++side) {
     kernel::Wall w;
     const double sign = side == 0 ? 1.0 : -1.0;
     w.normal = sign * Vec3::Unit(axis);
     w.point = side == 0 ? lo : hi;
-    w.velocity = 0.5 * speed * w.normal;  // both platens close symmetrically
+    w.velocity = Vec3::Zero();  // run_loading ramps the platens up from rest
     w.stiffness = c.loading.platen_stiffness;
     w.shear_stiffness = c.loading.platen_stiffness * c.material.k_T / c.material.k_n;
     w.friction = c.loading.platen_friction;
@@ -66,26 +68,46 @@ LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result) {
   result->particles = static_cast<int>(packing.size());
   result->bonds = sim.bond_count();
   result->coordination = sim.coordination_number();
-  result->residual_stress = residual_stress(packing, c.material.k_n, scene.specimen.container.volume());
+  result->residual_stress =
+      residual_stress(packing, c.material.k_n, scene.specimen.container.volume());
   result->initial_position = packing.position;
-  result->setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result->setup_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return scene;
 }
 
-void run_loading(const LabConfig& c, LabScene& scene, const std::function<double(double)>& stress_of,
+void run_loading(const LabConfig& c, LabScene& scene,
+                 const std::function<double(double)>& stress_of,
                  const std::function<void(LabSample&)>& sample, LabResult* result) {
   auto& sim = *scene.simulation;
   const int axis = scene.axis;
   const auto start = std::chrono::steady_clock::now();
   sim.step();  // builds the lists and the time step
   const double speed = c.loading.strain_rate * scene.length;
-  const double total_steps = c.loading.max_strain * scene.length / (speed * sim.time_step());
+  const double approach = c.loading.approach_factor * speed;
+  const double total_steps = c.loading.max_strain * scene.length / (approach * sim.time_step());
   const long every = std::max(1L, static_cast<long>(total_steps / c.output.samples));
+  bool approaching = c.loading.approach_factor > 1.0;
+  // Platen speed changes are ramped over a few P-wave transits, so the specimen is never hit
+  // by a velocity jump (which would ring and bias E). Wave speed of a chain of the mean
+  // spheres: c = 2 r sqrt(k_n / m).
+  const double r = scene.specimen.mean_radius;
+  const double m = c.material.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double ramp_time = kRampTransits * scene.length / (2.0 * r * std::sqrt(c.material.k_n / m));
+  double closing = 0.0;  // current closure speed [m/s]
+  auto ramp_towards = [&](double target, double elapsed) {
+    const double change = approach * elapsed / ramp_time;
+    closing =
+        closing < target ? std::min(target, closing + change) : std::max(target, closing - change);
+    for (int k : {scene.lower, scene.upper})
+      sim.wall(k).velocity = 0.5 * closing * sim.wall(k).normal;
+  };
   io::Progress progress(c.test == LabTest::kUcs ? "ucs" : "brazilian");
   double peak = 0.0;
   int tensile = 0, shear = 0;
   std::size_t counted = 0;
   for (;;) {
+    ramp_towards(approaching ? approach : speed, every * sim.time_step());
     sim.run(every);
     sim.check_energy_balance();
     const auto& lower = sim.wall(scene.lower);
@@ -94,7 +116,12 @@ void run_loading(const LabConfig& c, LabScene& scene, const std::function<double
     const double force = 0.5 * (std::abs(lower.reaction[axis]) + std::abs(upper.reaction[axis]));
     for (; counted < sim.breaks().size(); ++counted)
       (sim.breaks()[counted].type == kernel::BondFailure::kTensile ? tensile : shear)++;
-    LabSample s{sim.time(), closure / scene.length, 0.0, 0.0, stress_of(force), force, tensile, shear};
+    if (approaching && tensile + shear > 0) {  // damage begins: slow to the quasi-static rate
+      approaching = false;
+      result->approach_end_strain = closure / scene.length;
+    }
+    LabSample s{sim.time(), closure / scene.length, 0.0, 0.0, stress_of(force), force, tensile,
+                shear};
     sample(s);
     result->curve.push_back(s);
     if (s.stress > peak) {
@@ -103,8 +130,9 @@ void run_loading(const LabConfig& c, LabScene& scene, const std::function<double
       if (c.output.snapshot) result->peak_state = sim.particles();
     }
     char line[160];
-    std::snprintf(line, sizeof line, "strain %.3f %%  stress %.2f MPa  peak %.2f MPa  broken %d  step %ld",
-                  100.0 * s.platen_strain, s.stress / 1e6, peak / 1e6, tensile + shear, sim.steps());
+    std::snprintf(
+        line, sizeof line, "strain %.3f %%  stress %.2f MPa  peak %.2f MPa  broken %d  step %ld",
+        100.0 * s.platen_strain, s.stress / 1e6, peak / 1e6, tensile + shear, sim.steps());
     progress.update(line);
     if (s.platen_strain >= c.loading.max_strain) {
       result->stop_reason = "max_strain";
@@ -116,7 +144,8 @@ void run_loading(const LabConfig& c, LabScene& scene, const std::function<double
     }
   }
   progress.finish();
-  result->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result->wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result->steps = sim.steps();
   result->rebuilds = sim.rebuilds();
   result->escaped = sim.escaped_count();

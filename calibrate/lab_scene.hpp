@@ -13,8 +13,8 @@ namespace rockdem::calibrate {
 struct LabScene {
   Specimen specimen;
   std::unique_ptr<kernel::Simulation> simulation;
-  int axis = 2;          ///< loading axis (z for UCS, y for Brazilian)
-  double length = 0;     ///< specimen extent along the axis, platen to platen [m]
+  int axis = 2;              ///< loading axis (z for UCS, y for Brazilian)
+  double length = 0;         ///< specimen extent along the axis, platen to platen [m]
   int lower = 0, upper = 1;  ///< wall indices
 };
 
@@ -24,7 +24,8 @@ LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result);
 /// Steps until max_strain or until the force falls below stop_fraction of its peak after bonds
 /// have broken. `stress_of(force)` converts the mean platen force [N] to the reported stress;
 /// `sample(s)` may add the test's own measurements to each sample.
-void run_loading(const LabConfig& c, LabScene& scene, const std::function<double(double)>& stress_of,
+void run_loading(const LabConfig& c, LabScene& scene,
+                 const std::function<double(double)>& stress_of,
                  const std::function<void(LabSample&)>& sample, LabResult* result);
 
 }  // namespace rockdem::calibrate

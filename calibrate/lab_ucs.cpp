@@ -11,9 +11,12 @@ namespace {
 double section_area(const Container& c) {
   switch (c.shape) {
     case Shape::kCylinder:
-    case Shape::kDisc: return std::numbers::pi * 0.25 * c.diameter * c.diameter;
-    case Shape::kPrism: return c.width * c.width;
-    case Shape::kBox: return c.width * c.thickness;
+    case Shape::kDisc:
+      return std::numbers::pi * 0.25 * c.diameter * c.diameter;
+    case Shape::kPrism:
+      return c.width * c.width;
+    case Shape::kBox:
+      return c.width * c.thickness;
   }
   return 0.0;
 }
@@ -48,11 +51,13 @@ LabResult run_ucs(const LabConfig& config) {
   result.fit_last = last;
   if (last > first) {
     const auto n = last - first;
-    result.E = least_squares_slope(std::span(axial).subspan(first, n), std::span(stress).subspan(first, n));
-    result.E_platen =
-        least_squares_slope(std::span(platen).subspan(first, n), std::span(stress).subspan(first, n));
+    result.E = least_squares_slope(std::span(axial).subspan(first, n),
+                                   std::span(stress).subspan(first, n));
+    result.E_platen = least_squares_slope(std::span(platen).subspan(first, n),
+                                          std::span(stress).subspan(first, n));
     // Both strains are positive in the physical sense (shortening, expansion): nu is the slope.
-    result.nu = least_squares_slope(std::span(axial).subspan(first, n), std::span(lateral).subspan(first, n));
+    result.nu = least_squares_slope(std::span(axial).subspan(first, n),
+                                    std::span(lateral).subspan(first, n));
   }
   return result;
 }

@@ -42,10 +42,10 @@ struct Packing {
 };
 
 struct PackingReport {
-  double porosity = 0.0;           ///< 1 - sphere volume / container volume [-]
-  double mean_overlap = 0.0;       ///< mean overlap of touching pairs / mean radius [-]
-  double max_overlap = 0.0;        ///< largest overlap / mean radius [-]
-  double generation_seconds = 0.0; ///< wall time to generate (0 if read from cache) [s]
+  double porosity = 0.0;            ///< 1 - sphere volume / container volume [-]
+  double mean_overlap = 0.0;        ///< mean overlap of touching pairs / mean radius [-]
+  double max_overlap = 0.0;         ///< largest overlap / mean radius [-]
+  double generation_seconds = 0.0;  ///< wall time to generate (0 if read from cache) [s]
   int relaxation_sweeps = 0;
   bool from_cache = false;
   std::string cache_file;
@@ -56,7 +56,7 @@ struct RandomPackingOptions {
   double solid_fraction = 0.61;  ///< target 1 - porosity, walls included [-]
   std::uint64_t seed = 1;
   double overlap_tolerance = 2e-3;  ///< stop relaxing when max overlap / mean radius is below
-  int max_sweeps = 8000;  ///< FIRE steps at most
+  int max_sweeps = 8000;            ///< FIRE steps at most
 };
 
 /// Radius expansion with frictionless geometric relaxation inside the container. Container
@@ -73,7 +73,8 @@ Packing generate_simple_cubic(const Container& container, double r, Container* f
 Packing read_packing_text(const std::string& path);
 
 /// Overlap statistics and porosity of a packing in its container.
-void measure_packing(const Packing& p, const Container& c, double mean_radius, PackingReport* report);
+void measure_packing(const Packing& p, const Container& c, double mean_radius,
+                     PackingReport* report);
 
 /// Dimensionless random packing from the on-disk cache (HDF5), generating and storing it on a
 /// miss. The key covers everything that defines the packing.

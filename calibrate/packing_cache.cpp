@@ -48,7 +48,8 @@ bool load(const std::string& file, const std::string& key, Packing* p, PackingRe
     pos.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
     rad.read(p->radius.data(), H5::PredType::NATIVE_DOUBLE);
     p->position.resize(dims[0]);
-    for (hsize_t i = 0; i < dims[0]; ++i) p->position[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+    for (hsize_t i = 0; i < dims[0]; ++i)
+      p->position[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
     double stats[3];
     f.openAttribute("stats").read(H5::PredType::NATIVE_DOUBLE, stats);
     report->porosity = stats[0];
@@ -60,7 +61,8 @@ bool load(const std::string& file, const std::string& key, Packing* p, PackingRe
   }
 }
 
-void store(const std::string& file, const std::string& key, const Packing& p, const PackingReport& r) {
+void store(const std::string& file, const std::string& key, const Packing& p,
+           const PackingReport& r) {
   const std::string tmp = io::temporary_path_for(file);
   {
     H5::H5File f(tmp, H5F_ACC_TRUNC);

@@ -28,7 +28,8 @@ Packing read_packing_text(const std::string& path) {
       std::string field;
       if (!(row >> field))
         throw io::InputError(path + ": line " + std::to_string(number) +
-                             ": expected 4 numbers 'x y z r' in metres, found " + std::to_string(k));
+                             ": expected 4 numbers 'x y z r' in metres, found " +
+                             std::to_string(k));
       char* end = nullptr;
       v[k] = std::strtod(field.c_str(), &end);
       if (end == field.c_str() || *end != '\0' || !std::isfinite(v[k]))

@@ -10,29 +10,34 @@ namespace rockdem::calibrate {
 
 const char* shape_name(Shape s) {
   switch (s) {
-    case Shape::kCylinder: return "cylinder";
-    case Shape::kDisc: return "disc";
-    case Shape::kPrism: return "prism";
-    case Shape::kBox: return "box";
+    case Shape::kCylinder:
+      return "cylinder";
+    case Shape::kDisc:
+      return "disc";
+    case Shape::kPrism:
+      return "prism";
+    case Shape::kBox:
+      return "box";
   }
   return "?";
 }
 
-double Container::flat_half_height() const {
-  return 0.5 * diameter * std::cos(0.5 * flat_angle);
-}
+double Container::flat_half_height() const { return 0.5 * diameter * std::cos(0.5 * flat_angle); }
 
 double Container::volume() const {
   const double R = 0.5 * diameter;
   switch (shape) {
-    case Shape::kCylinder: return std::numbers::pi * R * R * height;
+    case Shape::kCylinder:
+      return std::numbers::pi * R * R * height;
     case Shape::kDisc: {
       const double a = 0.5 * flat_angle;  // each flat removes a circular segment
       const double segment = R * R * (a - std::sin(a) * std::cos(a));
       return (std::numbers::pi * R * R - 2.0 * segment) * height;
     }
-    case Shape::kPrism: return width * width * height;
-    case Shape::kBox: return width * thickness * height;
+    case Shape::kPrism:
+      return width * width * height;
+    case Shape::kBox:
+      return width * thickness * height;
   }
   return 0.0;
 }
@@ -112,7 +117,8 @@ struct OverlapEnergy {
   }
   bool stale(const std::vector<Vec3>& x) const {
     double worst = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, (x[i] - anchor[i]).squaredNorm());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      worst = std::max(worst, (x[i] - anchor[i]).squaredNorm());
     return 4.0 * worst > margin * margin;
   }
   // Returns the largest overlap.
@@ -185,10 +191,12 @@ Packing generate_random_packing(const Container& c, const RandomPackingOptions& 
                                 PackingReport* report) {
   const auto start = std::chrono::steady_clock::now();
   const double r_min = 2.0 / (1.0 + o.radius_ratio), r_max = o.radius_ratio * r_min;
-  const double mean_r3 =
-      o.radius_ratio > 1.0 ? (std::pow(r_max, 4) - std::pow(r_min, 4)) / (4.0 * (r_max - r_min)) : 1.0;
+  const double mean_r3 = o.radius_ratio > 1.0
+                             ? (std::pow(r_max, 4) - std::pow(r_min, 4)) / (4.0 * (r_max - r_min))
+                             : 1.0;
   const double mean_volume = 4.0 / 3.0 * std::numbers::pi * mean_r3;
-  const auto n = static_cast<std::size_t>(std::llround(o.solid_fraction * c.volume() / mean_volume));
+  const auto n =
+      static_cast<std::size_t>(std::llround(o.solid_fraction * c.volume() / mean_volume));
   Random rng{o.seed * 0x2545F4914F6CDD1DULL + 17};
   Packing p;
   p.radius.resize(n);
@@ -209,7 +217,8 @@ Packing generate_random_packing(const Container& c, const RandomPackingOptions& 
   return p;
 }
 
-void measure_packing(const Packing& p, const Container& c, double mean_radius, PackingReport* report) {
+void measure_packing(const Packing& p, const Container& c, double mean_radius,
+                     PackingReport* report) {
   double solid = 0.0, overlap_sum = 0.0, overlap_max = 0.0;
   int touching = 0;
   for (double r : p.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -16,8 +16,8 @@ double estimate_particle_count(const SpecimenConfig& c) {
   const double r = c.radius;
   if (c.packing == PackingKind::kSimpleCubic) return c.container.volume() / std::pow(2.0 * r, 3);
   const double q = c.radius_ratio, r_min = 2.0 * r / (1.0 + q), r_max = q * r_min;
-  const double mean_r3 = q > 1.0 ? (std::pow(r_max, 4) - std::pow(r_min, 4)) / (4.0 * (r_max - r_min))
-                                 : r * r * r;
+  const double mean_r3 =
+      q > 1.0 ? (std::pow(r_max, 4) - std::pow(r_min, 4)) / (4.0 * (r_max - r_min)) : r * r * r;
   return c.solid_fraction * c.container.volume() / (4.0 / 3.0 * std::numbers::pi * mean_r3);
 }
 

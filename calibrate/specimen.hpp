@@ -8,10 +8,10 @@
 namespace rockdem::calibrate {
 
 struct Specimen {
-  Container container;   ///< physical dimensions [m]
-  Packing packing;       ///< [m]
+  Container container;  ///< physical dimensions [m]
+  Packing packing;      ///< [m]
   PackingReport report;
-  double mean_radius;    ///< [m]
+  double mean_radius;  ///< [m]
 };
 
 /// Memory the kernel needs per particle, bonds and contacts included (measured: ~1.3 kB) [B].

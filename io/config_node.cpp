@@ -18,9 +18,15 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   std::ostringstream s;
   s << (lo_open ? "(" : "[");
-  if (std::isinf(lo)) s << "-inf"; else s << lo;
+  if (std::isinf(lo))
+    s << "-inf";
+  else
+    s << lo;
   s << ", ";
-  if (std::isinf(hi)) s << "inf"; else s << hi;
+  if (std::isinf(hi))
+    s << "inf";
+  else
+    s << hi;
   s << (hi_open || std::isinf(hi) ? ")" : "]");
   return s.str();
 }
@@ -121,7 +127,8 @@ void ConfigNode::allow_keys(std::initializer_list<const char*> keys) const {
     for (const char* k : keys)
       if (int d = edit_distance(name, k); d < best_distance) best_distance = d, best = k;
     std::string message = "unknown key";
-    if (best_distance <= std::max<int>(2, name.size() / 2)) message += "; did you mean '" + best + "'?";
+    if (best_distance <= std::max<int>(2, name.size() / 2))
+      message += "; did you mean '" + best + "'?";
     std::string valid;
     for (const char* k : keys) valid += std::string(valid.empty() ? "" : ", ") + k;
     throw InputError(where(name) + ": " + message + " (valid keys here: " + valid + ")");
@@ -138,7 +145,8 @@ double ConfigNode::quantity(const std::string& key, Dimension d, Range range,
                             std::optional<double> fallback) const {
   double value;
   if (!has(key)) {
-    if (!fallback) fail(key, "is missing (a " + dimension_name(d) + " in " + range.describe() + ")");
+    if (!fallback)
+      fail(key, "is missing (a " + dimension_name(d) + " in " + range.describe() + ")");
     value = *fallback;
   } else {
     const std::string text = scalar(key).as<std::string>();
@@ -162,13 +170,17 @@ double ConfigNode::quantity(const std::string& key, Dimension d, Range range,
   return value;
 }
 
-double ConfigNode::number(const std::string& key, Range range, std::optional<double> fallback) const {
+double ConfigNode::number(const std::string& key, Range range,
+                          std::optional<double> fallback) const {
   return quantity(key, dim::kNone, range, fallback);
 }
 
-long ConfigNode::integer(const std::string& key, long lo, long hi, std::optional<long> fallback) const {
+long ConfigNode::integer(const std::string& key, long lo, long hi,
+                         std::optional<long> fallback) const {
   if (!has(key)) {
-    if (!fallback) fail(key, "is missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "])");
+    if (!fallback)
+      fail(key,
+           "is missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "])");
     return *fallback;
   }
   const std::string text = scalar(key).as<std::string>();
@@ -176,7 +188,8 @@ long ConfigNode::integer(const std::string& key, long lo, long hi, std::optional
   const long v = std::strtol(text.c_str(), &end, 10);
   if (end == text.c_str() || *end != '\0') fail(key, "'" + text + "' is not an integer");
   if (v < lo || v > hi)
-    fail(key, "value " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(key,
+         "value " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
 

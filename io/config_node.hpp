@@ -20,7 +20,9 @@ struct Range {
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false, hi_open = false;
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range non_negative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Range closed(double a, double b) { return {a, b, false, false}; }
   static Range open(double a, double b) { return {a, b, true, true}; }
   bool contains(double v) const;
@@ -48,7 +50,8 @@ class ConfigNode {
   /// A dimensionless number (a '%' suffix is accepted).
   double number(const std::string& key, Range range,
                 std::optional<double> fallback = std::nullopt) const;
-  long integer(const std::string& key, long lo, long hi, std::optional<long> fallback = std::nullopt) const;
+  long integer(const std::string& key, long lo, long hi,
+               std::optional<long> fallback = std::nullopt) const;
   std::string text(const std::string& key, std::initializer_list<const char*> allowed,
                    std::optional<std::string> fallback = std::nullopt) const;
   std::string path_text(const std::string& key) const;

@@ -16,7 +16,8 @@ void write_vectors(H5::H5File& file, const std::string& name, const std::vector<
   for (const auto& x : v) flat.insert(flat.end(), {x[0], x[1], x[2]});
   const hsize_t dims[2] = {v.size(), 3};
   H5::DataSpace space(2, dims);
-  file.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space).write(flat.data(), H5::PredType::NATIVE_DOUBLE);
+  file.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space)
+      .write(flat.data(), H5::PredType::NATIVE_DOUBLE);
 }
 
 template <class T>
@@ -32,8 +33,8 @@ std::string attribute(const std::string& name, const std::string& type, const st
   std::ostringstream s;
   s << "   <Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
     << "    <DataItem Dimensions=\"" << n << (components > 1 ? " 3" : "") << "\" NumberType=\""
-    << number_type << "\" Precision=\"" << (number_type == "Float" ? 8 : 4)
-    << "\" Format=\"HDF\">" << h5 << ":/" << name << "</DataItem>\n   </Attribute>\n";
+    << number_type << "\" Precision=\"" << (number_type == "Float" ? 8 : 4) << "\" Format=\"HDF\">"
+    << h5 << ":/" << name << "</DataItem>\n   </Attribute>\n";
   return s.str();
 }
 

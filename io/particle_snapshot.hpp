@@ -9,8 +9,8 @@
 namespace rockdem::io {
 
 struct SnapshotFields {
-  std::vector<int> broken_bonds;               ///< bonds lost by each particle
-  std::vector<kernel::Vec3> displacement;      ///< since the start [m]
+  std::vector<int> broken_bonds;           ///< bonds lost by each particle
+  std::vector<kernel::Vec3> displacement;  ///< since the start [m]
 };
 
 /// Writes PATH.h5 and PATH.xdmf (base_path without extension); both atomically.

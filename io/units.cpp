@@ -16,19 +16,22 @@ struct Unit {
 
 const std::map<std::string, Unit>& base_units() {
   static const std::map<std::string, Unit> units = {
-      {"m", {1.0, dim::kLength}},     {"g", {1e-3, dim::kMass}},      {"s", {1.0, dim::kTime}},
-      {"N", {1.0, dim::kForce}},      {"Pa", {1.0, dim::kPressure}},  {"J", {1.0, dim::kEnergy}},
-      {"Hz", {1.0, dim::kRate}},      {"t", {1e3, dim::kMass}},       {"min", {60.0, dim::kTime}},
-      {"h", {3600.0, dim::kTime}},    {"in", {0.0254, dim::kLength}}, {"rpm", {1.0 / 60.0, dim::kRate}},
-      {"%", {0.01, dim::kNone}},      {"1", {1.0, dim::kNone}},       {"rad", {1.0, dim::kNone}},
-      {"deg", {M_PI / 180.0, dim::kNone}},
+      {"m", {1.0, dim::kLength}},     {"g", {1e-3, dim::kMass}},
+      {"s", {1.0, dim::kTime}},       {"N", {1.0, dim::kForce}},
+      {"Pa", {1.0, dim::kPressure}},  {"J", {1.0, dim::kEnergy}},
+      {"Hz", {1.0, dim::kRate}},      {"t", {1e3, dim::kMass}},
+      {"min", {60.0, dim::kTime}},    {"h", {3600.0, dim::kTime}},
+      {"in", {0.0254, dim::kLength}}, {"rpm", {1.0 / 60.0, dim::kRate}},
+      {"%", {0.01, dim::kNone}},      {"1", {1.0, dim::kNone}},
+      {"rad", {1.0, dim::kNone}},     {"deg", {M_PI / 180.0, dim::kNone}},
   };
   return units;
 }
 
 const std::map<std::string, double>& prefixes() {
-  static const std::map<std::string, double> p = {
-      {"G", 1e9}, {"M", 1e6}, {"k", 1e3}, {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6}, {"µ", 1e-6}, {"n", 1e-9}};
+  static const std::map<std::string, double> p = {{"G", 1e9},  {"M", 1e6},  {"k", 1e3},
+                                                  {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6},
+                                                  {"µ", 1e-6}, {"n", 1e-9}};
   return p;
 }
 
@@ -60,8 +63,10 @@ Unit parse_unit(const std::string& text) {
   while (pos < text.size()) {
     std::size_t end = text.find_first_of("*/", pos);
     std::string factor = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    while (!factor.empty() && std::isspace(static_cast<unsigned char>(factor.back()))) factor.pop_back();
-    while (!factor.empty() && std::isspace(static_cast<unsigned char>(factor.front()))) factor.erase(0, 1);
+    while (!factor.empty() && std::isspace(static_cast<unsigned char>(factor.back())))
+      factor.pop_back();
+    while (!factor.empty() && std::isspace(static_cast<unsigned char>(factor.front())))
+      factor.erase(0, 1);
     if (factor.empty()) throw std::invalid_argument("malformed unit '" + text + "'");
     int power = 1;
     if (auto caret = factor.find('^'); caret != std::string::npos) {
@@ -85,13 +90,17 @@ Unit parse_unit(const std::string& text) {
 }  // namespace
 
 std::string dimension_name(Dimension d) {
-  static const std::map<std::string, Dimension> named = {
-      {"dimensionless", dim::kNone}, {"length (m)", dim::kLength},
-      {"time (s)", dim::kTime},      {"rate (1/s)", dim::kRate},
-      {"velocity (m/s)", dim::kVelocity}, {"force (N)", dim::kForce},
-      {"stiffness (N/m)", dim::kStiffness}, {"pressure (Pa)", dim::kPressure},
-      {"density (kg/m^3)", dim::kDensity}, {"energy (J)", dim::kEnergy},
-      {"mass (kg)", dim::kMass}};
+  static const std::map<std::string, Dimension> named = {{"dimensionless", dim::kNone},
+                                                         {"length (m)", dim::kLength},
+                                                         {"time (s)", dim::kTime},
+                                                         {"rate (1/s)", dim::kRate},
+                                                         {"velocity (m/s)", dim::kVelocity},
+                                                         {"force (N)", dim::kForce},
+                                                         {"stiffness (N/m)", dim::kStiffness},
+                                                         {"pressure (Pa)", dim::kPressure},
+                                                         {"density (kg/m^3)", dim::kDensity},
+                                                         {"energy (J)", dim::kEnergy},
+                                                         {"mass (kg)", dim::kMass}};
   for (const auto& [name, value] : named)
     if (value == d) return name;
   std::ostringstream s;

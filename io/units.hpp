@@ -29,7 +29,7 @@ inline constexpr Dimension kMass{0, 1, 0};
 std::string dimension_name(Dimension d);
 
 struct Quantity {
-  double value;   ///< in SI
+  double value;  ///< in SI
   Dimension dim;
 };
 

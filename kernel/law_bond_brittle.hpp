@@ -9,10 +9,10 @@
 namespace rockdem::kernel {
 
 struct BondBrittleParams {
-  double k_n;         ///< normal stiffness [N/m]
-  double k_T;         ///< tangential stiffness [N/m]
-  double R_n;         ///< tensile strength of the bond [N]
-  double R_T;         ///< shear strength of the bond [N]
+  double k_n;                  ///< normal stiffness [N/m]
+  double k_T;                  ///< tangential stiffness [N/m]
+  double R_n;                  ///< tensile strength of the bond [N]
+  double R_T;                  ///< shear strength of the bond [N]
   double viscous_ratio = 0.0;  ///< normal viscous damping as a fraction of critical [-]
 };
 

@@ -8,9 +8,9 @@
 namespace rockdem::kernel {
 
 struct FrictionalParams {
-  double k_n;       ///< normal stiffness [N/m]
-  double k_T;       ///< tangential stiffness [N/m]
-  double friction;  ///< Coulomb coefficient mu [-]
+  double k_n;                  ///< normal stiffness [N/m]
+  double k_T;                  ///< tangential stiffness [N/m]
+  double friction;             ///< Coulomb coefficient mu [-]
   double viscous_ratio = 0.0;  ///< normal viscous damping, fraction of critical [-]
 };
 

@@ -9,12 +9,12 @@
 namespace rockdem::kernel {
 
 struct Particles {
-  std::vector<Vec3> position;          ///< centre [m]
-  std::vector<Vec3> velocity;          ///< translational velocity at t - dt/2 [m/s]
-  std::vector<Vec3> angular_velocity;  ///< angular velocity at t - dt/2 [rad/s]
-  std::vector<Vec3> force;             ///< resultant force at t [N]
-  std::vector<Vec3> torque;            ///< resultant moment about the centre at t [N m]
-  std::vector<Vec3> total_rotation;    ///< accumulated rotation vector sum of dtheta [rad]
+  std::vector<Vec3> position;                   ///< centre [m]
+  std::vector<Vec3> velocity;                   ///< translational velocity at t - dt/2 [m/s]
+  std::vector<Vec3> angular_velocity;           ///< angular velocity at t - dt/2 [rad/s]
+  std::vector<Vec3> force;                      ///< resultant force at t [N]
+  std::vector<Vec3> torque;                     ///< resultant moment about the centre at t [N m]
+  std::vector<Vec3> total_rotation;             ///< accumulated rotation vector sum of dtheta [rad]
   std::vector<Eigen::Quaterniond> orientation;  ///< exact orientation (if tracked)
   std::vector<double> radius;                   ///< [m]
   std::vector<double> mass;                     ///< [kg]

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "kernel/neighbor_list.hpp"
@@ -96,7 +97,12 @@ void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
 void Simulation::rebuild() {
   const auto& p = particles_;
   const double skin = options_.skin;
-  // Keep the shear history of pairs that stay on the list (both lists sorted by (i, j)).
+  // Keep the shear history of pairs that stay on the list: merge the new sorted list with the
+  // old one in (i, j) order (pairs of bonds broken since the last build sit unsorted at its end).
+  std::vector<std::size_t> order(contacts_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto key = [&](std::size_t c) { return std::pair(contacts_.i[c], contacts_.j[c]); };
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return key(a) < key(b); });
   PairArrays next;
   std::size_t old = 0;
   for (auto [i, j] : close_pairs(p.position, p.radius, skin)) {
@@ -104,11 +110,9 @@ void Simulation::rebuild() {
     for (int b : bonded_to_[i])
       if (bond_intact_[b] && (bonds_.i[b] == j || bonds_.j[b] == j)) bonded = true;
     if (bonded) continue;
-    while (old < contacts_.size() &&
-           std::pair(contacts_.i[old], contacts_.j[old]) < std::pair(i, j))
-      ++old;
-    const bool kept = old < contacts_.size() && contacts_.i[old] == i && contacts_.j[old] == j;
-    next.push(i, j, kept ? contacts_.shear[old] : Vec3::Zero());
+    while (old < order.size() && key(order[old]) < std::pair(i, j)) ++old;
+    const bool kept = old < order.size() && key(order[old]) == std::pair(i, j);
+    next.push(i, j, kept ? contacts_.shear[order[old]] : Vec3::Zero());
   }
   contacts_ = std::move(next);
   contacts_.resize_outputs();
@@ -308,9 +312,14 @@ void Simulation::integrate() {
   double max_disp2 = 0.0;
   long bad = n, outside = n;
 #pragma omp parallel for schedule(static) if (n > options_.parallel_threshold) \
-    reduction(max : max_disp2) reduction(min : bad, outside)
+    reduction(max                                                              \
+              : max_disp2) reduction(min                                       \
+                                     : bad, outside)
   for (long a = 0; a < n; ++a) {
-    if (p.fixed[a]) continue;
+    if (p.fixed[a]) {  // held spheres may be moved by a boundary condition: they count too
+      max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
+      continue;
+    }
     Vec3 f = p.force[a], t = p.torque[a];
     if (alpha > 0.0) {  // Cundall: oppose the sign of each velocity component
       for (int d = 0; d < 3; ++d) {
@@ -319,10 +328,10 @@ void Simulation::integrate() {
         t[d] -= alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
       }
     }
-    p.velocity[a] += f / p.mass[a] * dt;               // eqs. 3-4
-    p.position[a] += p.velocity[a] * dt;               // eq. 5
-    p.angular_velocity[a] += t / p.inertia[a] * dt;    // eqs. 6-7
-    const Vec3 dtheta = p.angular_velocity[a] * dt;    // eq. 8
+    p.velocity[a] += f / p.mass[a] * dt;             // eqs. 3-4
+    p.position[a] += p.velocity[a] * dt;             // eq. 5
+    p.angular_velocity[a] += t / p.inertia[a] * dt;  // eqs. 6-7
+    const Vec3 dtheta = p.angular_velocity[a] * dt;  // eq. 8
     p.total_rotation[a] += dtheta;
     if (orient) {
       const double angle = dtheta.norm();
@@ -331,8 +340,8 @@ void Simulation::integrate() {
             (Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle)) * p.orientation[a])
                 .normalized();
     }
-    const bool finite = p.position[a].allFinite() && p.velocity[a].allFinite() &&
-                        p.angular_velocity[a].allFinite();
+    const bool finite =
+        p.position[a].allFinite() && p.velocity[a].allFinite() && p.angular_velocity[a].allFinite();
     if (!finite) bad = std::min(bad, a);
     if (check_domain && !options_.domain.contains(p.position[a])) outside = std::min(outside, a);
     max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
@@ -357,15 +366,16 @@ void Simulation::freeze_escaped() {
     ++escaped_;
   }
   if (escaped_ > options_.max_escaped_fraction * static_cast<double>(p.size()))
-    report_instability(static_cast<int>(p.size()) - 1, "is one of too many spheres leaving the domain");
+    report_instability(static_cast<int>(p.size()) - 1,
+                       "is one of too many spheres leaving the domain");
 }
 
 void Simulation::report_instability(int a, const char* what) const {
   const auto& p = particles_;
   std::ostringstream s;
-  s << "instability at step " << steps_ << " (t = " << time_ << " s): particle " << a << ' '
-    << what << " (position "
-    << p.position[a].transpose() << ", speed " << p.velocity[a].norm() << " m/s). ";
+  s << "instability at step " << steps_ << " (t = " << time_ << " s): particle " << a << ' ' << what
+    << " (position " << p.position[a].transpose() << ", speed " << p.velocity[a].norm()
+    << " m/s). ";
   if (dt_ > dt_critical_)
     s << "Likely cause: the time step " << dt_ << " s exceeds the critical step " << dt_critical_
       << " s; lower time_step.safety or remove time_step.fixed.";

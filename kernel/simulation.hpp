@@ -19,10 +19,10 @@ namespace rockdem::kernel {
 
 /// A broken bond, as recorded when it broke.
 struct BondBreak {
-  double time;        ///< [s]
-  Vec3 position;      ///< contact point [m]
-  BondFailure type;   ///< tensile (eq. 14) or shear (eq. 15)
-  int i, j;           ///< the two particles
+  double time;       ///< [s]
+  Vec3 position;     ///< contact point [m]
+  BondFailure type;  ///< tensile (eq. 14) or shear (eq. 15)
+  int i, j;          ///< the two particles
 };
 
 /// Thrown when the integration blows up; the message names step, particle and likely cause.
@@ -68,9 +68,9 @@ class Simulation {
   int wall_count() const { return static_cast<int>(walls_.size()); }
   const SimulationOptions& options() const { return options_; }
 
-  double time() const { return time_; }                ///< [s]
+  double time() const { return time_; }  ///< [s]
   long steps() const { return steps_; }
-  double time_step() const;                            ///< dt in use [s]
+  double time_step() const;                                   ///< dt in use [s]
   double critical_time_step() const { return dt_critical_; }  ///< latest dt_cr estimate [s]
   int rebuilds() const { return rebuilds_; }
   int bond_count() const { return static_cast<int>(bonds_.size()); }

@@ -22,13 +22,15 @@ enum class TimeStepEstimate {
 
 struct SimulationOptions {
   BondBrittleParams bond{0, 0, 0, 0, 0};  ///< k_n [N/m], k_T [N/m], R_n [N], R_T [N]
-  double friction = 0.5;          ///< Coulomb coefficient between spheres after debonding [-]
-  double local_damping = 0.7;     ///< Cundall local non-viscous damping alpha, [0, 1) [-]
-  double viscous_damping = 0.0;   ///< normal viscous contact damping, fraction of critical [0, 1] [-]
-  double time_step_safety = 0.8;  ///< dt = safety * dt_cr, (0, 2]; > 1 only for stability studies [-]
+  double friction = 0.5;       ///< Coulomb coefficient between spheres after debonding [-]
+  double local_damping = 0.7;  ///< Cundall local non-viscous damping alpha, [0, 1) [-]
+  double viscous_damping =
+      0.0;  ///< normal viscous contact damping, fraction of critical [0, 1] [-]
+  double time_step_safety =
+      0.8;  ///< dt = safety * dt_cr, (0, 2]; > 1 only for stability studies [-]
   TimeStepEstimate estimate = TimeStepEstimate::kElement;
-  double fixed_time_step = 0.0;  ///< if > 0, used instead of the estimate (stability studies) [s]
-  double skin = 0.0;             ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
+  double fixed_time_step = 0.0;    ///< if > 0, used instead of the estimate (stability studies) [s]
+  double skin = 0.0;               ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
   bool track_orientation = false;  ///< integrate quaternions as well as the rotation vector
   /// Loops over fewer items than this run on one thread: a parallel region costs microseconds,
   /// more than a few thousand pair updates. Results do not depend on it.

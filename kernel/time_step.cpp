@@ -33,8 +33,8 @@ double estimate_max_frequency(std::span<const InteractionStiffness> interactions
       Jj = inertia[c.j] / zj;
       rj = radius[c.j];
     }
-    omega = std::max(omega, interaction_frequency(c.k_n, c.k_T, mass[c.i] / zi,
-                                                  inertia[c.i] / zi, radius[c.i], mj, Jj, rj));
+    omega = std::max(omega, interaction_frequency(c.k_n, c.k_T, mass[c.i] / zi, inertia[c.i] / zi,
+                                                  radius[c.i], mj, Jj, rj));
   }
   return omega;
 }

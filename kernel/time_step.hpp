@@ -8,10 +8,10 @@
 namespace rockdem::kernel {
 
 struct InteractionStiffness {
-  int i;            ///< first body
-  int j;            ///< second body, or -1 for a wall (infinite mass)
-  double k_n;       ///< normal stiffness [N/m]
-  double k_T;       ///< tangential stiffness [N/m]
+  int i;       ///< first body
+  int j;       ///< second body, or -1 for a wall (infinite mass)
+  double k_n;  ///< normal stiffness [N/m]
+  double k_T;  ///< tangential stiffness [N/m]
 };
 
 /// Highest natural frequency of one interaction [rad/s]. Masses m [kg] and inertias J [kg m^2]

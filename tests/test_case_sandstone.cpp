@@ -16,7 +16,8 @@ using namespace rockdem;
 
 namespace {
 
-const std::string kReference = std::string(ROCKDEM_SOURCE_DIR) + "/data/reference/sandstone_short.yaml";
+const std::string kReference =
+    std::string(ROCKDEM_SOURCE_DIR) + "/data/reference/sandstone_short.yaml";
 
 double measured(const calibrate::LabResult& r, const std::string& key) {
   if (key == "E") return r.E;
@@ -35,7 +36,8 @@ void check_case(const std::string& name, calibrate::LabTest test) {
   ASSERT_TRUE(entry.IsDefined()) << name << " missing in " << kReference;
   auto root = io::ConfigNode::load_file(std::string(ROCKDEM_SOURCE_DIR) + "/" +
                                         entry["config"].as<std::string>());
-  for (const auto& o : entry["overrides"]) root.set(o.first.as<std::string>(), o.second.as<std::string>());
+  for (const auto& o : entry["overrides"])
+    root.set(o.first.as<std::string>(), o.second.as<std::string>());
   const auto config = calibrate::read_lab_config(root, test);
   const auto result = test == calibrate::LabTest::kUcs ? calibrate::run_ucs(config)
                                                        : calibrate::run_brazilian(config);

@@ -9,7 +9,8 @@ using namespace rockdem;
 
 namespace {
 
-const char* kGood = R"(material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: 2500 kg/m^3}
+const char* kGood =
+    R"(material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: 2500 kg/m^3}
 specimen: {packing: random, shape: cylinder, diameter: 20 mm, height: 40 mm, radius: 0.7 mm}
 )";
 
@@ -37,12 +38,16 @@ TEST(ConfigErrors, EachBadInputExitsTwoAndWritesNothing) {
       {"wrong_unit", replace(g, "86 N,", "86 mm,"), "is a length (m), expected a force (N)"},
       {"not_a_number", replace(g, "friction: 0.5", "friction: lots"), "'lots' is not a number"},
       {"nan", replace(g, "friction: 0.5", "friction: .nan"), "not a finite number"},
-      {"negative_stiffness", replace(g, "5.4e6 N/m", "-5.4e6 N/m"), "outside the allowed range (0, inf)"},
+      {"negative_stiffness", replace(g, "5.4e6 N/m", "-5.4e6 N/m"),
+       "outside the allowed range (0, inf)"},
       {"zero_density", replace(g, "2500 kg/m^3", "0 kg/m^3"), "'material.density'"},
       {"radius_too_large", replace(g, "radius: 0.7 mm", "radius: 5 mm"), "fewer than 4 particles"},
-      {"too_many_particles", replace(g, "radius: 0.7 mm", "radius: 1 um"), "more than this machine's memory"},
-      {"bad_shape", replace(g, "shape: cylinder", "shape: sphere"), "not one of cylinder | disc | prism | box"},
-      {"missing_packing_file", replace(g, "packing: random", "packing: file, file: nowhere.txt"), "not found"},
+      {"too_many_particles", replace(g, "radius: 0.7 mm", "radius: 1 um"),
+       "more than this machine's memory"},
+      {"bad_shape", replace(g, "shape: cylinder", "shape: sphere"),
+       "not one of cylinder | disc | prism | box"},
+      {"missing_packing_file", replace(g, "packing: random", "packing: file, file: nowhere.txt"),
+       "not found"},
       {"malformed_yaml", "material: {k_n: [1, \n", "malformed YAML"},
       {"empty", "", "the file is empty"},
       {"not_a_mapping", "- 1\n- 2\n", "must be a mapping"},
@@ -64,9 +69,10 @@ TEST(ConfigErrors, EachBadInputExitsTwoAndWritesNothing) {
 TEST(ConfigErrors, MalformedPackingFileNamesFileAndLine) {
   const auto dir = ts::scratch("config-pack");
   ts::write_text(dir / "pack.txt", "0 0 0 0.001\n0.002 0 zero 0.001\n");
-  ts::write_text(dir / "c.yaml", replace(kGood, "packing: random", "packing: file, file: pack.txt"));
+  ts::write_text(dir / "c.yaml",
+                 replace(kGood, "packing: random", "packing: file, file: pack.txt"));
   const auto r = ts::run_rockdem("ucs " + (dir / "c.yaml").string() + " -o " +
-                                      (dir / "out" / "r.yaml").string());
+                                 (dir / "out" / "r.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("pack.txt: line 2"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
@@ -88,8 +94,9 @@ TEST(ConfigErrors, CommandLineErrors) {
 TEST(ConfigErrors, SetOverridesAreValidatedToo) {
   const auto dir = ts::scratch("config-set");
   ts::write_text(dir / "c.yaml", kGood);
-  const auto r = ts::run_rockdem("ucs " + (dir / "c.yaml").string() +
-                                      " --set loading.strain_rat=2 -o " + (dir / "o" / "r.yaml").string());
+  const auto r =
+      ts::run_rockdem("ucs " + (dir / "c.yaml").string() + " --set loading.strain_rat=2 -o " +
+                      (dir / "o" / "r.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("did you mean 'strain_rate'"), std::string::npos) << r.output;
 }

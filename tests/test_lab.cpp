@@ -1,10 +1,13 @@
 // Virtual laboratory: UCS and Brazilian on small random specimens.
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "calibrate/lab_brazilian.hpp"
 #include "calibrate/lab_report.hpp"
@@ -17,14 +20,17 @@ using calibrate::LabTest;
 namespace {
 
 const std::string kMaterial =
-    "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: 2500 kg/m^3}\n";
+    "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: "
+    "2500 kg/m^3}\n";
 
 calibrate::LabConfig small_ucs(const std::string& extra = "") {
-  return ts::lab_config(kMaterial +
-                                 "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3}\n"
-                                 "loading: {strain_rate: 10}\n"
-                                 "output: {snapshot: false, plot: false}\n" + extra,
-                             LabTest::kUcs);
+  return ts::lab_config(
+      kMaterial +
+          "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3}\n"
+          "loading: {strain_rate: 10}\n"
+          "output: {snapshot: false, plot: false}\n" +
+          extra,
+      LabTest::kUcs);
 }
 
 }  // namespace
@@ -84,7 +90,8 @@ TEST(Lab, BrazilianSplitsWithFiniteStrength) {
   EXPECT_EQ(r.stop_reason, "post_peak");
   EXPECT_TRUE(std::isfinite(r.sigma_t));
   EXPECT_GT(r.sigma_t, 1e6);
-  EXPECT_NEAR(r.sigma_t, 2 * r.peak_force / (M_PI * r.container.diameter * r.container.height), 1e-6 * r.sigma_t);
+  EXPECT_NEAR(r.sigma_t, 2 * r.peak_force / (M_PI * r.container.diameter * r.container.height),
+              1e-6 * r.sigma_t);
   EXPECT_GT(r.breaks.size(), 0u);
 }
 
@@ -97,14 +104,28 @@ TEST(Lab, ResultFilesAreComplete) {
   const std::string path = (dir / "ucs.yaml").string();
   calibrate::write_lab_result(path, config, r, {"<test>", 1, "test"});
   const YAML::Node y = YAML::LoadFile(path);
-  for (const char* key : {"E", "nu", "sigma_c", "particles", "bonds", "steps", "dt", "wall_seconds", "files"})
+  for (const char* key :
+       {"E", "nu", "sigma_c", "particles", "bonds", "steps", "dt", "wall_seconds", "files"})
     EXPECT_TRUE(y[key].IsDefined()) << key;
   EXPECT_NEAR(y["E"].as<double>(), r.E, 1e-9 * r.E);
   EXPECT_EQ(y["particles"].as<int>(), r.particles);
-  for (const char* f : {"ucs_curve.csv", "ucs_breaks.csv", "ucs_final.h5", "ucs_final.xdmf", "ucs_peak.xdmf"})
+  for (const char* f :
+       {"ucs_curve.csv", "ucs_breaks.csv", "ucs_final.h5", "ucs_final.xdmf", "ucs_peak.xdmf"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  // The snapshot holds one row per particle, and the XDMF points ParaView at it.
+  H5::H5File h5((dir / "ucs_final.h5").string(), H5F_ACC_RDONLY);
+  hsize_t dims[2];
+  h5.openDataSet("position").getSpace().getSimpleExtentDims(dims);
+  EXPECT_EQ(dims[0], static_cast<hsize_t>(r.particles));
+  EXPECT_EQ(dims[1], 3u);
+  std::stringstream xdmf;
+  xdmf << std::ifstream(dir / "ucs_final.xdmf").rdbuf();
+  EXPECT_NE(xdmf.str().find("TopologyType=\"Polyvertex\" NumberOfElements=\"" +
+                            std::to_string(r.particles) + "\""),
+            std::string::npos);
+  EXPECT_NE(xdmf.str().find("ucs_final.h5:/position"), std::string::npos);
 }
 
 TEST(Lab, BrazilianFailureStartsAtTheCentreWhenShearIsStronger) {
@@ -112,7 +133,8 @@ TEST(Lab, BrazilianFailureStartsAtTheCentreWhenShearIsStronger) {
   // under the 20-degree flats: the damage before the peak gathers in the centre (a uniform
   // spread would put 25 % of it within R/2). With R_T = R_n it gathers under the flats.
   const auto config = ts::lab_config(
-      "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 258 N, friction: 0.5, density: 2500 kg/m^3}\n"
+      "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 258 N, friction: 0.5, density: "
+      "2500 kg/m^3}\n"
       "specimen: {shape: disc, diameter: 20 mm, height: 10 mm, radius: 0.5 mm, seed: 1}\n"
       "loading: {strain_rate: 10, max_strain: 0.1}\n"
       "output: {snapshot: false, plot: false}\n",
@@ -129,6 +151,7 @@ TEST(Lab, UnstableTimeStepInAPackingIsDetected) {
     calibrate::run_ucs(config);
     FAIL() << "dt = 1.9 dt_cr must be caught";
   } catch (const kernel::InstabilityError& e) {
-    EXPECT_NE(std::string(e.what()).find("exceeds the critical step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("exceeds the critical step"), std::string::npos)
+        << e.what();
   }
 }

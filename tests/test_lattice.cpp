@@ -12,7 +12,8 @@ material: {k_n: 1e6 N/m, k_T: 4e5 N/m, R_n: 1e9 N, R_T: 1e9 N, friction: 0.5, de
 specimen: {packing: simple_cubic, shape: prism, width: 12 mm, height: 24 mm, radius: 1 mm}
 loading: {strain_rate: 1, max_strain: 0.002}
 output: {snapshot: false, plot: false}
-)", calibrate::LabTest::kUcs);
+)",
+                                     calibrate::LabTest::kUcs);
   const auto r = calibrate::run_ucs(config);
   EXPECT_EQ(r.particles, 6 * 6 * 12);
   EXPECT_EQ(r.bonds, 3 * 6 * 6 * 12 - 2 * 6 * 12 - 6 * 6);  // nearest neighbours only

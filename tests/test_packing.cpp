@@ -99,11 +99,11 @@ TEST(Packing, SimpleCubicFillsThePrism) {
 TEST(Packing, ImportsYadeTextExport) {
   const auto dir = ts::scratch("import");
   ts::write_text(dir / "pack.txt",
-                      "# x y z r clump\n"
-                      "0.0 0.0 0.0 0.001 -1\n"
-                      "0.002 0.0 0.0 0.001 -1\n"
-                      "\n"
-                      "0.001 0.0 0.0017 0.001 3\n");
+                 "# x y z r clump\n"
+                 "0.0 0.0 0.0 0.001 -1\n"
+                 "0.002 0.0 0.0 0.001 -1\n"
+                 "\n"
+                 "0.001 0.0 0.0017 0.001 3\n");
   SpecimenConfig s;
   s.packing = PackingKind::kFile;
   s.file = (dir / "pack.txt").string();
@@ -112,7 +112,8 @@ TEST(Packing, ImportsYadeTextExport) {
   ASSERT_EQ(spec.packing.size(), 3u);
   EXPECT_NEAR(spec.container.height, 0.0037, 1e-12);  // platens at the extremes
   double lowest = 1.0;
-  for (std::size_t i = 0; i < 3; ++i) lowest = std::min(lowest, spec.packing.position[i][2] - 0.001);
+  for (std::size_t i = 0; i < 3; ++i)
+    lowest = std::min(lowest, spec.packing.position[i][2] - 0.001);
   EXPECT_NEAR(lowest, 0.0, 1e-15);
 }
 

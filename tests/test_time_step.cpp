@@ -26,11 +26,13 @@ TEST(TimeStep, ElementEstimateBoundsAChainPairEstimateDoesNot) {
   for (int i = 0; i + 1 < n; ++i) springs.push_back({i, i + 1, k, 0.0});
   std::vector<double> mass(n, m), inertia(n, 0.4 * m * r * r), radius(n, r);
   const double exact = 2.0 * std::sqrt(k / m) * std::sin(std::numbers::pi * (n - 1) / (2.0 * n));
-  const double element = estimate_max_frequency(springs, mass, inertia, radius, TimeStepEstimate::kElement);
-  const double pair = estimate_max_frequency(springs, mass, inertia, radius, TimeStepEstimate::kPair);
+  const double element =
+      estimate_max_frequency(springs, mass, inertia, radius, TimeStepEstimate::kElement);
+  const double pair =
+      estimate_max_frequency(springs, mass, inertia, radius, TimeStepEstimate::kPair);
   EXPECT_GE(element, exact);
   EXPECT_LT(element, 1.001 * 2.0 * std::sqrt(k / m));  // and tight
-  EXPECT_LT(pair, 0.75 * exact);                        // the literal estimate is unsafe here
+  EXPECT_LT(pair, 0.75 * exact);                       // the literal estimate is unsafe here
 }
 
 TEST(TimeStep, ViscousDampingShortensTheLimit) {
