@@ -77,6 +77,24 @@ double Simulation::coordination_number() const {
   return particles_.size() ? 2.0 * intact_bonds_ / static_cast<double>(particles_.size()) : 0.0;
 }
 
+namespace {
+// Adds to f and t what particle a receives from its pairs; entries are 2 k + side, side 1
+// meaning a is the pair's j.
+inline void gather_pairs(const PairArrays& pairs, const std::vector<int>& start,
+                         const std::vector<int>& entries, long a, Vec3& f, Vec3& t) {
+  for (int e = start[a]; e < start[a + 1]; ++e) {
+    const int k = entries[e] >> 1;
+    if (entries[e] & 1) {
+      f -= pairs.force[k];
+      t += pairs.torque_j[k];
+    } else {
+      f += pairs.force[k];
+      t += pairs.torque_i[k];
+    }
+  }
+}
+}  // namespace
+
 void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
                               std::vector<int>& entries) {
   const std::size_t n = particles_.size();
@@ -246,26 +264,8 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
   for (long a = 0; a < n; ++a) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int e = bond_gather_start_[a]; e < bond_gather_start_[a + 1]; ++e) {
-      const int k = bond_gather_[e] >> 1;
-      if (bond_gather_[e] & 1) {
-        f -= bonds_.force[k];
-        t += bonds_.torque_j[k];
-      } else {
-        f += bonds_.force[k];
-        t += bonds_.torque_i[k];
-      }
-    }
-    for (int e = contact_gather_start_[a]; e < contact_gather_start_[a + 1]; ++e) {
-      const int k = contact_gather_[e] >> 1;
-      if (contact_gather_[e] & 1) {
-        f -= contacts_.force[k];
-        t += contacts_.torque_j[k];
-      } else {
-        f += contacts_.force[k];
-        t += contacts_.torque_i[k];
-      }
-    }
+    gather_pairs(bonds_, bond_gather_start_, bond_gather_, a, f, t);
+    gather_pairs(contacts_, contact_gather_start_, contact_gather_, a, f, t);
     p.force[a] = f;
     p.torque[a] = t;
   }
