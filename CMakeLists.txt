@@ -57,7 +57,8 @@ add_library(rockdem_calibrate STATIC
   calibrate/lab_scene.cpp
   calibrate/lab_ucs.cpp
   calibrate/lab_brazilian.cpp
-  calibrate/lab_report.cpp)
+  calibrate/lab_report.cpp
+  calibrate/scaling.cpp)
 target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockdem_calibrate PUBLIC rockdem_io ${NLOPT_LIBRARIES} Ceres::ceres)
 target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}"
@@ -77,7 +78,8 @@ add_executable(rockdem_tests
   tests/test_lattice.cpp
   tests/test_packing.cpp
   tests/test_lab.cpp
-  tests/test_case_sandstone.cpp)
+  tests/test_case_sandstone.cpp
+  tests/test_scaling.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
