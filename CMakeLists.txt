@@ -58,7 +58,8 @@ add_library(rockdem_calibrate STATIC
   calibrate/lab_ucs.cpp
   calibrate/lab_brazilian.cpp
   calibrate/lab_report.cpp
-  calibrate/scaling.cpp)
+  calibrate/scaling.cpp
+  calibrate/target.cpp)
 target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockdem_calibrate PUBLIC rockdem_io ${NLOPT_LIBRARIES} Ceres::ceres)
 target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}"
@@ -79,7 +80,8 @@ add_executable(rockdem_tests
   tests/test_packing.cpp
   tests/test_lab.cpp
   tests/test_case_sandstone.cpp
-  tests/test_scaling.cpp)
+  tests/test_scaling.cpp
+  tests/test_target.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

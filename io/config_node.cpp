@@ -193,6 +193,26 @@ long ConfigNode::integer(const std::string& key, long lo, long hi,
   return v;
 }
 
+std::vector<long> ConfigNode::integer_list(const std::string& key, long lo, long hi,
+                                           std::vector<long> fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) return {integer(key, lo, hi)};
+  if (!n.IsSequence() || n.size() == 0) fail(key, "must be a list of integers");
+  std::vector<long> values;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    if (!n[k].IsScalar()) fail(key, "entry " + std::to_string(k + 1) + " is not an integer");
+    const std::string text = n[k].as<std::string>();
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || v < lo || v > hi)
+      fail(key, "entry '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+    values.push_back(v);
+  }
+  return values;
+}
+
 std::string ConfigNode::text(const std::string& key, std::initializer_list<const char*> allowed,
                              std::optional<std::string> fallback) const {
   std::string v;

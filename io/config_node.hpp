@@ -52,6 +52,9 @@ class ConfigNode {
                 std::optional<double> fallback = std::nullopt) const;
   long integer(const std::string& key, long lo, long hi,
                std::optional<long> fallback = std::nullopt) const;
+  /// A list of integers, each in [lo, hi]; a single integer reads as a list of one.
+  std::vector<long> integer_list(const std::string& key, long lo, long hi,
+                                 std::vector<long> fallback) const;
   std::string text(const std::string& key, std::initializer_list<const char*> allowed,
                    std::optional<std::string> fallback = std::nullopt) const;
   std::string path_text(const std::string& key) const;

@@ -1,0 +1,41 @@
+#include "calibrate/target.hpp"
+
+namespace rockdem::calibrate {
+
+CalibrationTarget read_target(const io::ConfigNode& root) {
+  using io::Range;
+  namespace dim = io::dim;
+  root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
+                   "tolerance", "seeds"});
+  CalibrationTarget t;
+  t.source = root.file();
+  t.rock = root.text("rock", {}, "rock");
+  if (!root.has("target")) root.fail("target", "is missing (E, nu, sigma_c, sigma_t)");
+  const io::ConfigNode target = root.section("target");
+  target.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
+  t.E = target.quantity("E", dim::kPressure, Range::positive());
+  t.nu = target.number("nu", Range::open(0.0, 0.5));
+  t.sigma_c = target.quantity("sigma_c", dim::kPressure, Range::positive());
+  t.sigma_t = target.quantity("sigma_t", dim::kPressure, Range::positive());
+  if (t.sigma_t >= t.sigma_c)
+    target.fail("sigma_t", "must be below target.sigma_c (rocks are weaker in tension)");
+  t.density = root.quantity("density", dim::kDensity, Range::positive());
+  if (root.has("radius") && root.has("resolution"))
+    root.fail("resolution", "give either radius or resolution, not both");
+  if (root.has("radius")) t.radius = root.quantity("radius", dim::kLength, Range::positive());
+  if (root.has("resolution")) t.resolution = root.number("resolution", Range::closed(4.0, 200.0));
+  t.radius_ratio = root.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
+  t.friction = root.number("friction", Range::closed(0.0, 10.0), 0.5);
+  const io::ConfigNode tolerance = root.section("tolerance");
+  tolerance.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
+  t.tolerance.E = tolerance.number("E", Range::open(0.0, 1.0), 0.02);
+  t.tolerance.nu = tolerance.number("nu", Range::open(0.0, 0.5), 0.01);
+  t.tolerance.sigma_c = tolerance.number("sigma_c", Range::open(0.0, 1.0), 0.03);
+  t.tolerance.sigma_t = tolerance.number("sigma_t", Range::open(0.0, 1.0), 0.03);
+  t.seeds.clear();
+  for (long s : root.integer_list("seeds", 0, 1L << 40, {1, 2, 3}))
+    t.seeds.push_back(static_cast<std::uint64_t>(s));
+  return t;
+}
+
+}  // namespace rockdem::calibrate

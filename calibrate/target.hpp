@@ -1,0 +1,38 @@
+#pragma once
+// A calibration target (TARGET.yaml): the laboratory properties of a rock, and how closely
+// the calibrated model must reproduce them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/config_node.hpp"
+
+namespace rockdem::calibrate {
+
+struct TargetTolerance {
+  double E = 0.02;        ///< relative [-]
+  double nu = 0.01;       ///< absolute [-]
+  double sigma_c = 0.03;  ///< relative [-]
+  double sigma_t = 0.03;  ///< relative [-]
+};
+
+struct CalibrationTarget {
+  std::string rock;           ///< a name for reports
+  std::string source;         ///< the file
+  double E = 0;               ///< Young's modulus [Pa]
+  double nu = 0;              ///< Poisson's ratio, (0, 0.5) [-]
+  double sigma_c = 0;         ///< uniaxial compressive strength [Pa]
+  double sigma_t = 0;         ///< tensile (Brazilian) strength [Pa]
+  double density = 0;         ///< [kg/m^3]
+  double radius = 0;          ///< mean particle radius [m]; 0: chosen from `resolution`
+  double resolution = 0;      ///< particles across the specimen diameter [-]; 0: from `radius`
+  double radius_ratio = 1.5;  ///< r_max / r_min [-]
+  double friction = 0.5;      ///< sphere-sphere friction after debonding [-]
+  TargetTolerance tolerance;
+  std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
+};
+
+/// Reads and validates TARGET.yaml; throws io::InputError naming file, key and range.
+CalibrationTarget read_target(const io::ConfigNode& root);
+
+}  // namespace rockdem::calibrate

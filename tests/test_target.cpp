@@ -1,0 +1,65 @@
+// TARGET.yaml: the laboratory properties a calibration aims at.
+#include <gtest/gtest.h>
+
+#include "calibrate/target.hpp"
+#include "io/errors.hpp"
+
+using namespace rockdem;
+
+namespace {
+calibrate::CalibrationTarget read(const std::string& yaml) {
+  return calibrate::read_target(io::ConfigNode(YAML::Load(yaml), "t.yaml", ""));
+}
+std::string error_of(const std::string& yaml) {
+  try {
+    read(yaml);
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kGood =
+    "rock: sandstone\ntarget: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}\n"
+    "density: 2500 kg/m^3\n";
+}  // namespace
+
+TEST(Target, ReadsTheShippedSandstone) {
+  const auto t = calibrate::read_target(
+      io::ConfigNode::load_file(std::string(ROCKDEM_SOURCE_DIR) + "/data/targets/sandstone.yaml"));
+  EXPECT_DOUBLE_EQ(t.E, 18.69e9);
+  EXPECT_DOUBLE_EQ(t.nu, 0.23);
+  EXPECT_DOUBLE_EQ(t.sigma_c, 127e6);
+  EXPECT_DOUBLE_EQ(t.sigma_t, 12e6);
+  EXPECT_DOUBLE_EQ(t.tolerance.E, 0.02);
+  EXPECT_EQ(t.seeds.size(), 3u);
+}
+
+TEST(Target, OptionalKeys) {
+  const auto t = read(kGood + "radius: 0.5 mm\ntolerance: {E: 1 %, nu: 0.005}\nseeds: [4, 5]\n");
+  EXPECT_DOUBLE_EQ(t.radius, 0.5e-3);
+  EXPECT_DOUBLE_EQ(t.tolerance.E, 0.01);
+  EXPECT_DOUBLE_EQ(t.tolerance.nu, 0.005);
+  EXPECT_EQ(t.seeds, (std::vector<std::uint64_t>{4, 5}));
+}
+
+TEST(Target, BadTargetsNameTheKey) {
+  EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.5, sigma_c: 1 MPa, sigma_t: 0.1 MPa}\ndensity: 1\n")
+                .find("'target.nu'"),
+            std::string::npos);
+  EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa}\ndensity: 1\n")
+                .find("'target.sigma_t'"),
+            std::string::npos);
+  EXPECT_NE(error_of("target: {E: -1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 0.1 MPa}\ndensity: 1\n")
+                .find("'target.E'"),
+            std::string::npos);
+  EXPECT_NE(error_of("target: {E: 1 mm, nu: 0.2, sigma_c: 1 MPa, sigma_t: 0.1 MPa}\ndensity: 1\n")
+                .find("expected a pressure"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "radius: 1 mm\nresolution: 20\n").find("not both"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "seeds: [1, x]\n").find("'seeds'"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
+            std::string::npos);
+  EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 2 MPa}\ndensity: 1\n")
+                .find("must be below"),
+            std::string::npos);
+}
