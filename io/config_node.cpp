@@ -87,7 +87,12 @@ void ConfigNode::set(const std::string& dotted_key, const std::string& value) {
       throw InputError("--set " + dotted_key + ": '" + parts[k] + "' is not a section");
     chain.push_back(next);
   }
-  chain.back()[parts.back()] = YAML::Load(value);
+  try {
+    chain.back()[parts.back()] = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + dotted_key + "=" + value + ": malformed value (" + e.msg + ")");
+  }
+  overrides_->insert(dotted(dotted_key));
 }
 
 std::string ConfigNode::dotted(const std::string& key) const {
@@ -96,7 +101,9 @@ std::string ConfigNode::dotted(const std::string& key) const {
 
 std::string ConfigNode::where(const std::string& key) const {
   std::string s = file_ + ": key '" + dotted(key) + "'";
-  if (has(key)) {
+  if (overrides_->count(dotted(key))) {
+    s += " (from --set)";
+  } else if (has(key)) {
     const auto mark = node_[key].Mark();
     if (mark.line >= 0) s += " (line " + std::to_string(mark.line + 1) + ")";
   }
@@ -112,10 +119,10 @@ bool ConfigNode::has(const std::string& key) const {
 }
 
 ConfigNode ConfigNode::section(const std::string& key) const {
-  if (!has(key)) return ConfigNode(YAML::Node(YAML::NodeType::Map), file_, dotted(key));
-  const YAML::Node child = node_[key];
-  if (!child.IsMap()) fail(key, "must be a mapping of keys");
-  return ConfigNode(child, file_, dotted(key));
+  if (has(key) && !node_[key].IsMap()) fail(key, "must be a mapping of keys");
+  ConfigNode child(has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map), file_, dotted(key));
+  child.overrides_ = overrides_;
+  return child;
 }
 
 void ConfigNode::allow_keys(std::initializer_list<const char*> keys) const {

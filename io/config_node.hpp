@@ -5,7 +5,9 @@
 
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,8 @@ class ConfigNode {
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  /// Dotted keys set on the command line: messages say so instead of giving a line.
+  std::shared_ptr<std::set<std::string>> overrides_ = std::make_shared<std::set<std::string>>();
 };
 
 /// Levenshtein distance, for "did you mean" suggestions.

@@ -99,4 +99,14 @@ TEST(ConfigErrors, SetOverridesAreValidatedToo) {
                       (dir / "o" / "r.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("did you mean 'strain_rate'"), std::string::npos) << r.output;
+  const auto bad = ts::run_rockdem("ucs " + (dir / "c.yaml").string() +
+                                   " --set material.k_n=-1 -o " + (dir / "o" / "r.yaml").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("'material.k_n' (from --set)"), std::string::npos) << bad.output;
+  const auto malformed =
+      ts::run_rockdem("ucs " + (dir / "c.yaml").string() + " --set 'specimen.radius=[1,' -o " +
+                      (dir / "o" / "r.yaml").string());
+  EXPECT_EQ(malformed.exit_code, 2) << malformed.output;
+  EXPECT_NE(malformed.output.find("malformed value"), std::string::npos) << malformed.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }
