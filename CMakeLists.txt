@@ -59,14 +59,21 @@ add_library(rockdem_calibrate STATIC
   calibrate/lab_brazilian.cpp
   calibrate/lab_report.cpp
   calibrate/scaling.cpp
-  calibrate/target.cpp)
+  calibrate/target.cpp
+  calibrate/journal.cpp
+  calibrate/calibration_setup.cpp
+  calibrate/probe.cpp
+  calibrate/response_model.cpp
+  calibrate/calibration.cpp
+  calibrate/params_file.cpp
+  calibrate/calibration_report.cpp)
 target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockdem_calibrate PUBLIC rockdem_io ${NLOPT_LIBRARIES} Ceres::ceres)
 target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}"
                                                     ROCKDEM_COMMIT="${ROCKDEM_COMMIT}")
 target_compile_options(rockdem_calibrate PRIVATE ${ROCKDEM_WARNINGS})
 
-add_executable(rockdem app/main.cpp app/cli.cpp)
+add_executable(rockdem app/main.cpp app/cli.cpp app/calibrate_commands.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_calibrate)
 target_compile_options(rockdem PRIVATE ${ROCKDEM_WARNINGS})
 
@@ -81,7 +88,9 @@ add_executable(rockdem_tests
   tests/test_lab.cpp
   tests/test_case_sandstone.cpp
   tests/test_scaling.cpp
-  tests/test_target.cpp)
+  tests/test_target.cpp
+  tests/test_rolling.cpp
+  tests/test_calibration.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

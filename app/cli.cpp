@@ -41,11 +41,34 @@ std::string usage(const std::string& command) {
            "Runs a UCS to post-peak (default: a 5,000-sphere sandstone cylinder) and reports\n"
            "particle-steps per second and the whole-test time. Writes nothing.\n" +
            common;
+  if (command == "calibrate")
+    return "usage: rockdem calibrate TARGET.yaml -o PARAMS.yaml [--threads N]\n"
+           "Fits k_n, k_T, R_n, R_T so that virtual UCS and Brazilian tests show the target E, "
+           "nu,\n"
+           "sigma_c, sigma_t (docs/calibration.md). Writes PARAMS.yaml, a report PARAMS_report.md\n"
+           "with plots, the verification tests in PARAMS_runs/, and a journal PARAMS.yaml.journal\n"
+           "of finished runs: the same command after an interruption repeats none of them.\n"
+           "Exit codes: 0 calibrated within tolerance, 2 bad input, 3 target unreachable with\n"
+           "this contact model (PARAMS.yaml still written, status: unreachable), 1 otherwise.\n"
+           "  -o PARAMS.yaml     parameter file (default results/<target>_params.yaml)\n"
+           "  --threads N        packings simulated at once (results are identical for any N)\n"
+           "  -h, --help         this help\n";
+  if (command == "verify")
+    return "usage: rockdem verify PARAMS.yaml [--seeds N] [-o REPORT.yaml] [--threads N]\n"
+           "Reruns the full UCS and Brazilian tests of a parameter file on N fresh packings\n"
+           "(seeds 1001.., never used in fitting) and compares the means with the targets.\n"
+           "Exit codes: 0 within tolerance, 3 outside it, 2 bad input, 1 otherwise.\n"
+           "  --seeds N          packings (default: the file's verification seeds)\n"
+           "  -o REPORT.yaml     report (default results/<params>_verify.yaml)\n"
+           "  --threads N        packings simulated at once\n"
+           "  -h, --help         this help\n";
   return "usage: rockdem COMMAND [options]\n"
          "commands:\n"
          "  ucs CONFIG.yaml         virtual unconfined compression test\n"
          "  brazilian CONFIG.yaml   virtual Brazilian (indirect tension) test\n"
          "  bench [CONFIG.yaml]     kernel speed on a 5,000-sphere UCS\n"
+         "  calibrate TARGET.yaml   fit micro-parameters to a rock's E, nu, sigma_c, sigma_t\n"
+         "  verify PARAMS.yaml      check a parameter file on fresh packings\n"
          "Run 'rockdem COMMAND --help' for a command's options. Exit codes: 0 success,\n"
          "2 bad input (nothing written), 1 anything else (e.g. a numerical instability).\n";
 }
@@ -63,9 +86,11 @@ CommandLine parse_command_line(int argc, char** argv) {
     c.help = true;
     return c;
   }
-  if (c.command != "ucs" && c.command != "brazilian" && c.command != "bench")
+  if (c.command != "ucs" && c.command != "brazilian" && c.command != "bench" &&
+      c.command != "calibrate" && c.command != "verify")
     throw io::InputError("command line: unknown command '" + c.command +
-                         "' (ucs, brazilian, bench)");
+                         "' (ucs, brazilian, bench, calibrate, verify)");
+  const bool lab = c.command == "ucs" || c.command == "brazilian" || c.command == "bench";
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* flag) -> std::string {
@@ -77,13 +102,15 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.help = true;
     } else if (a == "-o" || a == "--output") {
       c.output = value("-o");
-    } else if (a == "--set") {
+    } else if (a == "--set" && lab) {
       const std::string kv = value("--set");
       const auto eq = kv.find('=');
       if (eq == std::string::npos || eq == 0)
         throw io::InputError("command line: --set '" + kv + "' must be key=value");
       c.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (a == "--seed") {
+    } else if (a == "--seeds" && c.command == "verify") {
+      c.seeds = static_cast<int>(parse_long("--seeds", value("--seeds"), 1, 1000));
+    } else if (a == "--seed" && lab) {
       c.seed = parse_long("--seed", value("--seed"), 0, 1L << 40);
     } else if (a == "--threads") {
       c.threads = static_cast<int>(parse_long("--threads", value("--threads"), 1, 1024));
@@ -96,7 +123,10 @@ CommandLine parse_command_line(int argc, char** argv) {
     }
   }
   if (!c.help && c.config.empty() && c.command != "bench")
-    throw io::InputError("command line: " + c.command + " needs a CONFIG.yaml");
+    throw io::InputError("command line: " + c.command + " needs " +
+                         (c.command == "calibrate" ? "a TARGET.yaml"
+                          : c.command == "verify"  ? "a PARAMS.yaml"
+                                                   : "a CONFIG.yaml"));
   return c;
 }
 

@@ -8,12 +8,13 @@
 namespace rockdem::app {
 
 struct CommandLine {
-  std::string command;                                    ///< ucs | brazilian | bench
-  std::string config;                                     ///< CONFIG.yaml
-  std::string output;                                     ///< -o RESULT.yaml
+  std::string command;  ///< ucs | brazilian | bench | calibrate | verify
+  std::string config;   ///< CONFIG.yaml
+  std::string output;   ///< -o RESULT.yaml
   std::vector<std::pair<std::string, std::string>> sets;  ///< --set key=value
   std::optional<long> seed;                               ///< --seed N
   int threads = 0;                                        ///< --threads N (0: OpenMP default)
+  int seeds = 0;                                          ///< --seeds N (verify; 0: the file's)
   bool help = false;
   std::string joined;  ///< the whole command line, for provenance
 };

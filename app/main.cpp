@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/calibrate_commands.hpp"
 #include "app/cli.hpp"
 #include "calibrate/lab_brazilian.hpp"
 #include "calibrate/lab_report.hpp"
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
       std::fputs(app::usage(cl.command).c_str(), stdout);
       return 0;
     }
+    if (cl.command == "calibrate") return app::run_calibrate(cl);
+    if (cl.command == "verify") return app::run_verify(cl);
     return run(cl);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "rockdem: error: %s\n", e.what());

@@ -13,7 +13,7 @@ namespace dim = io::dim;
 
 MaterialConfig read_material(const ConfigNode& m) {
   // Parameter files written by the calibration carry extra keys; they are accepted here.
-  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density"});
+  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density", "rolling_friction"});
   MaterialConfig c;
   c.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
   c.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
@@ -21,6 +21,7 @@ MaterialConfig read_material(const ConfigNode& m) {
   c.R_T = m.quantity("R_T", dim::kForce, Range::positive());
   c.friction = m.number("friction", Range::closed(0.0, 10.0), 0.5);
   c.density = m.quantity("density", dim::kDensity, Range::positive());
+  c.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   return c;
 }
 
@@ -102,6 +103,7 @@ kernel::SimulationOptions kernel_options(const LabConfig& c) {
   kernel::SimulationOptions o = c.kernel;
   o.bond = {c.material.k_n, c.material.k_T, c.material.R_n, c.material.R_T, 0.0};
   o.friction = c.material.friction;
+  o.rolling_friction = c.material.rolling_friction;
   return o;
 }
 

@@ -19,6 +19,9 @@ struct MaterialConfig {
   double R_T = 0;         ///< bond shear strength [N]
   double friction = 0.5;  ///< sphere-sphere Coulomb coefficient after debonding [-]
   double density = 0;     ///< particle density [kg/m^3]
+  /// Rolling friction of sphere-sphere contacts after debonding [-]; 0: off (the seed
+  /// paper's model). The model option that lets sigma_c / sigma_t exceed ~5.
+  double rolling_friction = 0.0;
 };
 
 enum class PackingKind { kRandom, kSimpleCubic, kFile };

@@ -20,10 +20,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   if (t.sigma_t >= t.sigma_c)
     target.fail("sigma_t", "must be below target.sigma_c (rocks are weaker in tension)");
   t.density = root.quantity("density", dim::kDensity, Range::positive());
-  if (root.has("radius") && root.has("resolution"))
-    root.fail("resolution", "give either radius or resolution, not both");
   if (root.has("radius")) t.radius = root.quantity("radius", dim::kLength, Range::positive());
-  if (root.has("resolution")) t.resolution = root.number("resolution", Range::closed(4.0, 200.0));
+  if (root.has("resolution")) t.resolution = root.number("resolution", Range::closed(8.0, 200.0));
   t.radius_ratio = root.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
   t.friction = root.number("friction", Range::closed(0.0, 10.0), 0.5);
   const io::ConfigNode tolerance = root.section("tolerance");

@@ -17,15 +17,17 @@ struct TargetTolerance {
 };
 
 struct CalibrationTarget {
-  std::string rock;           ///< a name for reports
-  std::string source;         ///< the file
-  double E = 0;               ///< Young's modulus [Pa]
-  double nu = 0;              ///< Poisson's ratio, (0, 0.5) [-]
-  double sigma_c = 0;         ///< uniaxial compressive strength [Pa]
-  double sigma_t = 0;         ///< tensile (Brazilian) strength [Pa]
-  double density = 0;         ///< [kg/m^3]
-  double radius = 0;          ///< mean particle radius [m]; 0: chosen from `resolution`
-  double resolution = 0;      ///< particles across the specimen diameter [-]; 0: from `radius`
+  std::string rock;    ///< a name for reports
+  std::string source;  ///< the file
+  double E = 0;        ///< Young's modulus [Pa]
+  double nu = 0;       ///< Poisson's ratio, (0, 0.5) [-]
+  double sigma_c = 0;  ///< uniaxial compressive strength [Pa]
+  double sigma_t = 0;  ///< tensile (Brazilian) strength [Pa]
+  double density = 0;  ///< [kg/m^3]
+  /// Mean particle radius [m]; 0: a 50 mm specimen diameter over 2 x resolution.
+  double radius = 0;
+  /// Particles across the specimen diameter, D / (2 r) [-]; 0: the default, 14.
+  double resolution = 0;
   double radius_ratio = 1.5;  ///< r_max / r_min [-]
   double friction = 0.5;      ///< sphere-sphere friction after debonding [-]
   TargetTolerance tolerance;

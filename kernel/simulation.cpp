@@ -5,14 +5,17 @@
 #include <numeric>
 #include <sstream>
 
+#include "kernel/law_rolling_resistance.hpp"
 #include "kernel/neighbor_list.hpp"
 #include "kernel/time_step.hpp"
 
 namespace rockdem::kernel {
-void PairArrays::push(int a, int b, const Vec3& s) {
+void PairArrays::push(int a, int b, const Vec3& s, double contact_reach, const Vec3& moment) {
   i.push_back(a);
   j.push_back(b);
   shear.push_back(s);
+  reach.push_back(contact_reach);
+  rolling.push_back(moment);
 }
 
 void PairArrays::resize_outputs() {
@@ -27,6 +30,7 @@ Simulation::Simulation(Particles particles, const SimulationOptions& options)
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   options_.bond.viscous_ratio = options_.viscous_damping;
   contact_ = {options_.bond.k_n, options_.bond.k_T, options_.friction, options_.viscous_damping};
+  rolling_ = {options_.bond.k_T, options_.rolling_friction};
   if (options_.skin <= 0.0) {
     double r_min = particles_.size() ? particles_.radius[0] : 1.0;
     for (double r : particles_.radius) r_min = std::min(r_min, r);
@@ -125,12 +129,17 @@ void Simulation::rebuild() {
   std::size_t old = 0;
   for (auto [i, j] : close_pairs(p.position, p.radius, skin)) {
     bool bonded = false;
-    for (int b : bonded_to_[i])
-      if (bond_intact_[b] && (bonds_.i[b] == j || bonds_.j[b] == j)) bonded = true;
+    double reach = p.radius[i] + p.radius[j];
+    for (int b : bonded_to_[i]) {
+      if (bonds_.i[b] != j && bonds_.j[b] != j) continue;
+      if (bond_intact_[b]) bonded = true;
+      reach = std::min(reach, bond_rest_[b]);
+    }
     if (bonded) continue;
     while (old < order.size() && key(order[old]) < std::pair(i, j)) ++old;
     const bool kept = old < order.size() && key(order[old]) == std::pair(i, j);
-    next.push(i, j, kept ? contacts_.shear[order[old]] : Vec3::Zero());
+    next.push(i, j, kept ? contacts_.shear[order[old]] : Vec3::Zero(), reach,
+              kept ? contacts_.rolling[order[old]] : Vec3::Zero());
   }
   contacts_ = std::move(next);
   contacts_.resize_outputs();
@@ -216,7 +225,7 @@ void Simulation::break_bonds() {
     bonds_.torque_i[b].setZero();
     bonds_.torque_j[b].setZero();
     // The pair now interacts by frictional contact; it must be on the contact list at once.
-    contacts_.push(i, j, Vec3::Zero());
+    contacts_.push(i, j, Vec3::Zero(), std::min(p.radius[i] + p.radius[j], bond_rest_[b]));
     contact_gather_dirty_ = true;
   }
   if (contact_gather_dirty_) contacts_.resize_outputs();
@@ -230,9 +239,10 @@ void Simulation::compute_contact_forces() {
   for (long c = 0; c < n; ++c) {
     const int i = contacts_.i[c], j = contacts_.j[c];
     const Vec3 d = p.position[j] - p.position[i];
-    const double reach = p.radius[i] + p.radius[j];
+    const double reach = contacts_.reach[c];
     if (d.squaredNorm() >= reach * reach) {
       contacts_.shear[c].setZero();
+      contacts_.rolling[c].setZero();
       contacts_.force[c].setZero();
       contacts_.torque_i[c].setZero();
       contacts_.torque_j[c].setZero();
@@ -247,6 +257,16 @@ void Simulation::compute_contact_forces() {
     contacts_.force[c] = r.force_on_i;
     contacts_.torque_i[c] = k.arm_i * lever;
     contacts_.torque_j[c] = k.arm_j * lever;
+    if (rolling_.coefficient > 0.0) {
+      if (!r.touching) {
+        contacts_.rolling[c].setZero();
+        continue;
+      }
+      rolling_resistance(rolling_, k.normal, p.angular_velocity[i], p.angular_velocity[j],
+                         p.radius[i], p.radius[j], r.normal_force, contacts_.rolling[c], dt);
+      contacts_.torque_i[c] += contacts_.rolling[c];
+      contacts_.torque_j[c] -= contacts_.rolling[c];
+    }
   }
 }
 
@@ -445,7 +465,7 @@ int Simulation::touching_contacts() const {
   const auto& p = particles_;
   int n = 0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    const double reach = p.radius[contacts_.i[c]] + p.radius[contacts_.j[c]];
+    const double reach = contacts_.reach[c];
     if ((p.position[contacts_.j[c]] - p.position[contacts_.i[c]]).squaredNorm() < reach * reach)
       ++n;
   }

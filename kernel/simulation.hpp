@@ -11,6 +11,7 @@
 
 #include "kernel/law_bond_brittle.hpp"
 #include "kernel/law_contact_frictional.hpp"
+#include "kernel/law_rolling_resistance.hpp"
 #include "kernel/particles.hpp"
 #include "kernel/simulation_options.hpp"
 #include "kernel/wall.hpp"
@@ -38,8 +39,14 @@ struct PairArrays {
   std::vector<Vec3> force;     ///< force on i this step [N]
   std::vector<Vec3> torque_i;  ///< torque on i this step [N m]
   std::vector<Vec3> torque_j;  ///< torque on j this step [N m]
+  /// Contacts only: the centre distance below which the pair pushes apart [m]. r_i + r_j,
+  /// except for a broken bond made between overlapping spheres: its rest length, so that the
+  /// bond's compressive force carries on without a jump when it breaks (no energy injected).
+  std::vector<double> reach;
+  std::vector<Vec3> rolling;  ///< contacts only: rolling moment on i [N m]
   std::size_t size() const { return i.size(); }
-  void push(int a, int b, const Vec3& s);
+  void push(int a, int b, const Vec3& s, double contact_reach = 0.0,
+            const Vec3& moment = Vec3::Zero());
   void resize_outputs();
 };
 
@@ -110,6 +117,7 @@ class Simulation {
   Particles particles_;
   SimulationOptions options_;
   FrictionalParams contact_{};
+  RollingParams rolling_{};
   std::vector<Wall> walls_;
 
   PairArrays bonds_;

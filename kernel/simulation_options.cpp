@@ -22,6 +22,8 @@ bool SimulationOptions::IsValid(std::string* error) const {
          check(positive(bond.R_T), "bond.R_T", "(0, inf) N", bond.R_T, error) &&
          check(friction >= 0.0 && std::isfinite(friction), "friction", "[0, inf)", friction,
                error) &&
+         check(rolling_friction >= 0.0 && rolling_friction <= 10.0, "rolling_friction", "[0, 10]",
+               rolling_friction, error) &&
          check(local_damping >= 0.0 && local_damping < 1.0, "local_damping", "[0, 1)",
                local_damping, error) &&
          check(viscous_damping >= 0.0 && viscous_damping <= 1.0, "viscous_damping", "[0, 1]",

@@ -22,7 +22,10 @@ enum class TimeStepEstimate {
 
 struct SimulationOptions {
   BondBrittleParams bond{0, 0, 0, 0, 0};  ///< k_n [N/m], k_T [N/m], R_n [N], R_T [N]
-  double friction = 0.5;       ///< Coulomb coefficient between spheres after debonding [-]
+  double friction = 0.5;  ///< Coulomb coefficient between spheres after debonding [-]
+  /// Rolling friction mu_r of cohesionless sphere-sphere contacts [-]; 0 (default) turns the
+  /// rolling resistance off (kernel/law_rolling_resistance.hpp).
+  double rolling_friction = 0.0;
   double local_damping = 0.7;  ///< Cundall local non-viscous damping alpha, [0, 1) [-]
   double viscous_damping =
       0.0;  ///< normal viscous contact damping, fraction of critical [0, 1] [-]

@@ -55,7 +55,7 @@ TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of("target: {E: 1 mm, nu: 0.2, sigma_c: 1 MPa, sigma_t: 0.1 MPa}\ndensity: 1\n")
                 .find("expected a pressure"),
             std::string::npos);
-  EXPECT_NE(error_of(kGood + "radius: 1 mm\nresolution: 20\n").find("not both"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "resolution: 2\n").find("resolution"), std::string::npos);
   EXPECT_NE(error_of(kGood + "seeds: [1, x]\n").find("'seeds'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);

@@ -1,0 +1,151 @@
+#include "app/calibrate_commands.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "calibrate/calibration.hpp"
+#include "calibrate/calibration_report.hpp"
+#include "calibrate/params_file.hpp"
+#include "io/atomic_file.hpp"
+#include "io/config_node.hpp"
+
+namespace rockdem::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rockdem::calibrate;
+
+// A standard laboratory specimen diameter when only the resolution is given [m].
+constexpr double kDefaultDiameter = 0.05;
+constexpr double kDefaultResolution = 14.0;
+
+CalibrationOptions options_for(const CalibrationTarget& t) {
+  CalibrationOptions o;
+  CalibrationSetup& s = o.setup;
+  s.resolution = t.resolution > 0 ? t.resolution : kDefaultResolution;
+  s.radius = t.radius > 0 ? t.radius : kDefaultDiameter / (2.0 * s.resolution);
+  s.radius_ratio = t.radius_ratio;
+  s.density = t.density;
+  o.fit_seeds = t.seeds;
+  return o;
+}
+
+std::string stem(const std::string& path) {
+  return (fs::path(path).parent_path() / fs::path(path).stem()).string();
+}
+
+// Terminal: each event on its own line; always: the same lines in the log file.
+class EventLog {
+ public:
+  explicit EventLog(const std::string& path) : out_(path, std::ios::app), tty_(::isatty(2)) {}
+  void operator()(const std::string& line) {
+    const std::lock_guard lock(mutex_);
+    out_ << line << '\n';
+    out_.flush();
+    if (tty_) std::fprintf(stderr, "%s\n", line.c_str());
+  }
+
+ private:
+  std::ofstream out_;
+  bool tty_;
+  std::mutex mutex_;
+};
+
+void print_table(const CalibrationTarget& g, const Achieved& a) {
+  std::printf("%-9s %14s %14s %9s\n", "property", "target", "achieved", "error");
+  std::printf("%-9s %10.0f MPa %10.0f MPa %+8.2f %%  (std %.0f MPa, n %d)\n", "E", g.E / 1e6,
+              a.E.mean / 1e6, 100 * (a.E.mean / g.E - 1), a.E.std / 1e6, a.E.n);
+  std::printf("%-9s %14.3f %14.3f %+9.4f    (std %.4f)\n", "nu", g.nu, a.nu.mean, a.nu.mean - g.nu,
+              a.nu.std);
+  std::printf("%-9s %10.1f MPa %10.1f MPa %+8.2f %%  (std %.1f MPa)\n", "sigma_c", g.sigma_c / 1e6,
+              a.sigma_c.mean / 1e6, 100 * (a.sigma_c.mean / g.sigma_c - 1), a.sigma_c.std / 1e6);
+  std::printf("%-9s %10.1f MPa %10.1f MPa %+8.2f %%  (std %.1f MPa)\n", "sigma_t", g.sigma_t / 1e6,
+              a.sigma_t.mean / 1e6, 100 * (a.sigma_t.mean / g.sigma_t - 1), a.sigma_t.std / 1e6);
+}
+
+}  // namespace
+
+int run_calibrate(const CommandLine& cl) {
+  const auto start = std::chrono::steady_clock::now();
+  if (cl.threads > 0) omp_set_num_threads(cl.threads);
+  const CalibrationTarget target = read_target(io::ConfigNode::load_file(cl.config));
+  const std::string output = cl.output.empty()
+                                 ? "results/" + fs::path(cl.config).stem().string() + "_params.yaml"
+                                 : cl.output;
+  CalibrationOptions options = options_for(target);
+  if (!fs::path(output).parent_path().empty())
+    fs::create_directories(fs::path(output).parent_path());
+  options.output_dir = stem(output) + "_runs";
+  fs::create_directories(options.output_dir);
+  EventLog log(stem(output) + "_log.txt");
+  options.progress = [&log](const std::string& line) { log(line); };
+  Journal journal(output + ".journal");
+  if (journal.size())
+    log("resuming: " + std::to_string(journal.size()) + " finished runs in " + journal.path());
+  const CalibrationOutcome outcome = calibrate::calibrate(target, options, journal);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_params(output, target, options, outcome,
+               {cl.config, cl.joined, omp_get_max_threads(), seconds});
+  write_calibration_report(stem(output) + "_report.md", target, options, outcome, output);
+  std::printf("%s: %s (%d strength probes, %d elastic probes, %d verification runs, %.0f s)\n",
+              target.rock.c_str(), status_name(outcome.status), outcome.strength_runs,
+              outcome.elastic_runs, outcome.verify_runs, seconds);
+  print_table(target, outcome.verified);
+  for (const auto& u : outcome.unmet) std::printf("unreachable: %s\n", u.c_str());
+  if (!outcome.suggestion.empty()) std::printf("model option: %s\n", outcome.suggestion.c_str());
+  std::printf("parameters: %s\nreport: %s\n", output.c_str(),
+              (stem(output) + "_report.md").c_str());
+  switch (outcome.status) {
+    case CalibrationStatus::kCalibrated:
+      return 0;
+    case CalibrationStatus::kUnreachable:
+      return 3;
+    case CalibrationStatus::kUnverified:
+      std::fprintf(stderr,
+                   "rockdem: error: the fit met the targets on the fitting packings but the "
+                   "fresh verification packings are outside the tolerance (see %s)\n",
+                   output.c_str());
+      return 1;
+  }
+  return 1;
+}
+
+int run_verify(const CommandLine& cl) {
+  if (cl.threads > 0) omp_set_num_threads(cl.threads);
+  const ParamsFile params = read_params(io::ConfigNode::load_file(cl.config));
+  std::vector<std::uint64_t> seeds = params.verify_seeds;
+  if (cl.seeds > 0) {
+    seeds.clear();
+    for (int k = 0; k < cl.seeds; ++k) seeds.push_back(1001 + static_cast<std::uint64_t>(k));
+  }
+  for (auto s : seeds)
+    for (auto f : params.fit_seeds)
+      if (s == f)
+        throw io::InputError(cl.config + ": verification seed " + std::to_string(s) +
+                             " was used in fitting (fitting.seeds)");
+  const std::string output = cl.output.empty()
+                                 ? "results/" + fs::path(cl.config).stem().string() + "_verify.yaml"
+                                 : cl.output;
+  Journal journal("");
+  const bool tty = ::isatty(2);
+  const Achieved a = verify(params.setup, params.micro, seeds, journal, nullptr, nullptr,
+                            [tty](const std::string& line) {
+                              if (tty) std::fprintf(stderr, "%s\n", line.c_str());
+                            });
+  const bool within = within_tolerance(params.target, a);
+  io::write_file_atomically(output, verify_report_yaml(params, a, seeds, within));
+  std::printf("%s: %s on %zu fresh packings\n", params.rock.c_str(),
+              within ? "within tolerance" : "OUTSIDE tolerance", seeds.size());
+  print_table(params.target, a);
+  std::printf("report: %s\n", output.c_str());
+  return within ? 0 : 3;
+}
+
+}  // namespace rockdem::app

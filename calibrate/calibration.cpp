@@ -1,0 +1,497 @@
+#include "calibrate/calibration.hpp"
+
+#include <ceres/ceres.h>
+#include <nlopt.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "calibrate/probe.hpp"
+
+namespace rockdem::calibrate {
+namespace {
+
+double square(double x) { return x * x; }
+
+std::string format(const char* fmt, auto... args) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
+  return buffer;
+}
+
+// The surrogate: fitted curves plus the correction of the elastic curves to full tests.
+struct Surrogate {
+  const CalibrationOutcome* o;
+  double nu(double s) const { return o->poisson(s) + o->poisson_offset; }
+  double modulus(double s) const { return o->modulus(s) * o->modulus_factor; }
+  double compressive(double q) const { return o->compressive(q); }
+  double tensile(double q) const { return o->tensile(q); }
+};
+
+// R_n / r^2 that best fits both strengths for dimensionless strengths c, t (weighted least
+// squares of the relative errors, in closed form).
+double strength_scale(double c, double t, const CalibrationTarget& g) {
+  const double u = c / g.sigma_c, v = t / g.sigma_t;
+  const double wc = 1.0 / square(g.tolerance.sigma_c), wt = 1.0 / square(g.tolerance.sigma_t);
+  return (u * wc + v * wt) / (u * u * wc + v * v * wt);
+}
+
+// Residuals in units of the tolerance, for dimensionless responses at some (s, q) and the
+// scales k_n [N/m] and rho = R_n / r^2 [Pa].
+struct Residuals {
+  double E = 0, nu = 0, sigma_c = 0, sigma_t = 0;
+  double norm2() const { return E * E + nu * nu + sigma_c * sigma_c + sigma_t * sigma_t; }
+  bool within(double fraction) const {
+    return std::max({std::abs(E), std::abs(nu), std::abs(sigma_c), std::abs(sigma_t)}) <= fraction;
+  }
+};
+
+Residuals residuals(const DimensionlessMacro& d, double k_n, double rho, double r,
+                    const CalibrationTarget& g, bool with_strength) {
+  Residuals res;
+  res.E = (d.modulus * k_n / r / g.E - 1.0) / g.tolerance.E;
+  res.nu = (d.poisson - g.nu) / g.tolerance.nu;
+  if (with_strength) {
+    res.sigma_c = (d.compressive * rho / g.sigma_c - 1.0) / g.tolerance.sigma_c;
+    res.sigma_t = (d.tensile * rho / g.sigma_t - 1.0) / g.tolerance.sigma_t;
+  }
+  return res;
+}
+
+// The reduced objective on the surrogate: k_n and R_n eliminated in closed form.
+struct ReducedProblem {
+  Surrogate model;
+  const CalibrationTarget* target;
+  bool with_strength;
+  double fixed_log_q;
+  double operator()(const double* x) const {
+    const double s = std::exp(x[0]);
+    const double q = std::exp(with_strength ? x[1] : fixed_log_q);
+    DimensionlessMacro d{model.modulus(s), model.nu(s), 0, 0};
+    double rho = 1.0;
+    if (with_strength) {
+      d.compressive = model.compressive(q);
+      d.tensile = model.tensile(q);
+      rho = strength_scale(d.compressive, d.tensile, *target);
+    }
+    const double r = 1.0;  // k_n in units of E r: the E residual is zero by construction
+    return residuals(d, target->E * r / d.modulus, rho, r, *target, with_strength).norm2();
+  }
+};
+
+double nlopt_objective(unsigned n, const double* x, double*, void* data) {
+  (void)n;
+  return (*static_cast<const ReducedProblem*>(data))(x);
+}
+
+// Bounded derivative-free search: DIRECT-L over the whole box, then BOBYQA from its best.
+std::vector<double> search(const ReducedProblem& problem, const std::vector<double>& lower,
+                           const std::vector<double>& upper, double* best_value) {
+  const unsigned n = static_cast<unsigned>(lower.size());
+  std::vector<double> x(n);
+  for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lower[i] + upper[i]);
+  for (nlopt_algorithm algorithm : {NLOPT_GN_DIRECT_L, NLOPT_LN_BOBYQA}) {
+    nlopt_opt opt = nlopt_create(algorithm, n);
+    nlopt_set_lower_bounds(opt, lower.data());
+    nlopt_set_upper_bounds(opt, upper.data());
+    nlopt_set_min_objective(opt, nlopt_objective, const_cast<ReducedProblem*>(&problem));
+    nlopt_set_maxeval(opt, algorithm == NLOPT_GN_DIRECT_L ? 600 : 300);
+    nlopt_set_xtol_rel(opt, 1e-6);
+    double value = 0.0;
+    nlopt_optimize(opt, x.data(), &value);  // a failure code leaves the best point found
+    *best_value = value;
+    nlopt_destroy(opt);
+  }
+  return x;
+}
+
+// The joint weighted least-squares problem of all four residuals over (ln s, ln q, ln k_n,
+// ln R_n/r^2), solved by Ceres from the search's point.
+struct JointResidual {
+  Surrogate model;
+  const CalibrationTarget* target;
+  double radius;
+  bool operator()(const double* const* p, double* out) const {
+    const double s = std::exp(p[0][0]), q = std::exp(p[0][1]);
+    const double k_n = std::exp(p[0][2]), rho = std::exp(p[0][3]);
+    const DimensionlessMacro d{model.modulus(s), model.nu(s), model.compressive(q),
+                               model.tensile(q)};
+    const Residuals r = residuals(d, k_n, rho, radius, *target, true);
+    out[0] = r.E;
+    out[1] = r.nu;
+    out[2] = r.sigma_c;
+    out[3] = r.sigma_t;
+    return true;
+  }
+};
+
+struct Proposal {
+  DimensionlessMicro point;
+  double k_n = 0, rho = 0;
+  double predicted = 0;  ///< predicted sum of squared residuals (units of tolerance)
+};
+
+Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
+                 const CalibrationOptions& opt, bool with_strength) {
+  const Surrogate model{&o};
+  const ReducedProblem reduced{model, &g, with_strength, std::log(o.point.strength_ratio)};
+  std::vector<double> lower{std::log(opt.stiffness_ratio_min)};
+  std::vector<double> upper{std::log(opt.stiffness_ratio_max)};
+  if (with_strength) {
+    lower.push_back(std::log(opt.strength_ratio_min));
+    upper.push_back(std::log(opt.strength_ratio_max));
+  }
+  Proposal p;
+  const std::vector<double> x = search(reduced, lower, upper, &p.predicted);
+  p.point = {std::exp(x[0]), with_strength ? std::exp(x[1]) : o.point.strength_ratio, g.friction};
+  const double r = opt.setup.radius;
+  p.k_n = g.E * r / model.modulus(p.point.stiffness_ratio);
+  p.rho = with_strength ? strength_scale(model.compressive(p.point.strength_ratio),
+                                         model.tensile(p.point.strength_ratio), g)
+                        : 1.0;
+  if (!with_strength) return p;
+  std::vector<double> params{x[0], x[1], std::log(p.k_n), std::log(p.rho)};
+  ceres::Problem problem;
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<JointResidual, ceres::CENTRAL>(
+      new JointResidual{model, &g, r});
+  cost->AddParameterBlock(4);
+  cost->SetNumResiduals(4);
+  problem.AddResidualBlock(cost, nullptr, params.data());
+  for (int i = 0; i < 2; ++i) {
+    problem.SetParameterLowerBound(params.data(), i, lower[i]);
+    problem.SetParameterUpperBound(params.data(), i, upper[i]);
+  }
+  ceres::Solver::Options options;
+  options.max_num_iterations = 100;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  if (summary.IsSolutionUsable() && 2.0 * summary.final_cost <= p.predicted) {
+    p.point.stiffness_ratio = std::exp(params[0]);
+    p.point.strength_ratio = std::exp(params[1]);
+    p.k_n = std::exp(params[2]);
+    p.rho = std::exp(params[3]);
+    p.predicted = 2.0 * summary.final_cost;
+  }
+  return p;
+}
+
+DimensionlessMacro mean_of(const std::vector<ProbeResult>& runs) {
+  DimensionlessMacro m;
+  for (const auto& r : runs) {
+    m.modulus += r.response.modulus / runs.size();
+    m.poisson += r.response.poisson / runs.size();
+    m.compressive += r.response.compressive / runs.size();
+    m.tensile += r.response.tensile / runs.size();
+  }
+  return m;
+}
+
+class Driver {
+ public:
+  Driver(const CalibrationTarget& g, const CalibrationOptions& opt, Journal& journal)
+      : g_(g), opt_(opt), journal_(journal) {}
+
+  CalibrationOutcome run();
+
+ private:
+  std::vector<ProbeResult> probe(const DimensionlessMicro& p, ProbeKind kind, int round);
+  void refit();
+  void say(const std::string& line) const {
+    if (opt_.progress) opt_.progress(line);
+  }
+  void elastic_phase();
+  bool strength_phase();
+  void describe_unreachable(const DimensionlessMacro& d, double k_n, double rho);
+  void finish_verification();
+
+  const CalibrationTarget& g_;
+  const CalibrationOptions& opt_;
+  Journal& journal_;
+  CalibrationOutcome o_;
+  std::vector<std::pair<double, ProbeResult>> full_runs_;  // s and result, for the corrections
+  std::vector<ProbeResult> final_runs_;                    // strength probes at o_.point
+};
+
+std::vector<ProbeResult> Driver::probe(const DimensionlessMicro& p, ProbeKind kind, int round) {
+  const auto& seeds = opt_.fit_seeds;
+  std::vector<ProbeResult> runs(seeds.size());
+  std::vector<std::exception_ptr> errors(seeds.size());
+  // One packing per thread: independent runs scale better than threads inside one run, and
+  // each run is serial, hence identical whatever the thread count.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    try {
+      runs[i] = run_probe(opt_.setup, p, seeds[i], kind, g_.E, g_.sigma_t, journal_);
+    } catch (...) {
+      errors[i] = std::current_exception();
+      continue;
+    }
+#pragma omp critical(calibration_progress)
+    say(format(
+        "%s s=%.4f q=%.3f seed %llu: E r/k_n %.4f, nu %.4f, sigma_c r2/R_n %.4f, "
+        "sigma_t r2/R_n %.4f (%s %.1f s)",
+        kind == ProbeKind::kElastic ? "elastic " : "strength", p.stiffness_ratio, p.strength_ratio,
+        static_cast<unsigned long long>(seeds[i]), runs[i].response.modulus,
+        runs[i].response.poisson, runs[i].response.compressive, runs[i].response.tensile,
+        runs[i].from_journal ? "journal," : "ran", runs[i].seconds));
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (const auto& r : runs) {
+    o_.laboratory_tests += r.dem_runs;
+    o_.journaled += r.from_journal ? 1 : 0;
+    o_.dem_seconds += r.from_journal ? 0.0 : r.seconds;
+    (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
+    if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r});
+  }
+  o_.probes.push_back({kind, p, mean_of(runs), round});
+  return runs;
+}
+
+void Driver::refit() {
+  const double n = static_cast<double>(opt_.fit_seeds.size());
+  std::vector<CurvePoint> nu, modulus, compressive, tensile;
+  for (const auto& p : o_.probes) {
+    const double s = p.point.stiffness_ratio, q = p.point.strength_ratio;
+    // Weights: typical packing-to-packing scatter of each response, over sqrt(packings).
+    if (p.kind == ProbeKind::kElastic) {
+      nu.push_back({s, p.mean.poisson, std::sqrt(n) / 0.005});
+      modulus.push_back({s, p.mean.modulus, std::sqrt(n) / (0.02 * p.mean.modulus)});
+    } else {
+      compressive.push_back({q, p.mean.compressive, std::sqrt(n) / (0.04 * p.mean.compressive)});
+      tensile.push_back({q, p.mean.tensile, std::sqrt(n) / (0.05 * p.mean.tensile)});
+    }
+  }
+  o_.poisson.fit(nu);
+  o_.modulus.fit(modulus);
+  o_.compressive.fit(compressive);
+  o_.tensile.fit(tensile);
+  // Full tests fit E and nu on a window of a failing test; the elastic curves are corrected
+  // to them (mean offset of nu, mean factor of E), since those tests are what users run.
+  if (!full_runs_.empty()) {
+    double offset = 0.0, factor = 0.0;
+    for (const auto& [s, r] : full_runs_) {
+      offset += r.response.poisson - o_.poisson(s);
+      factor += r.response.modulus / o_.modulus(s);
+    }
+    o_.poisson_offset = offset / full_runs_.size();
+    o_.modulus_factor = factor / full_runs_.size();
+  }
+}
+
+void Driver::elastic_phase() {
+  o_.point = {0.2, 1.0, g_.friction};
+  for (double s : {0.05, 0.2, 0.8}) probe({s, 1.0, g_.friction}, ProbeKind::kElastic, 0);
+  refit();
+  for (int round = 1; round <= opt_.max_elastic_rounds; ++round) {
+    const Proposal p = propose(o_, g_, opt_, false);
+    const auto runs = probe(p.point, ProbeKind::kElastic, round);
+    refit();
+    o_.point = p.point;
+    const double miss = std::abs(mean_of(runs).poisson - g_.nu) / g_.tolerance.nu;
+    say(format("elastic round %d: s = %.4f gives nu %.4f (target %.4f)", round,
+               p.point.stiffness_ratio, mean_of(runs).poisson, g_.nu));
+    if (miss <= 0.3 * opt_.acceptance || p.predicted > 1.0) break;
+  }
+}
+
+// Returns true when the proposal met the acceptance on the fitting packings.
+bool Driver::strength_phase() {
+  const double s = o_.point.stiffness_ratio;
+  for (double q : {1.0, 3.0}) probe({s, q, g_.friction}, ProbeKind::kStrength, 0);
+  refit();
+  double best = 1e300;
+  const double r = opt_.setup.radius;
+  for (int round = 1; round <= opt_.max_strength_rounds; ++round) {
+    const Proposal p = propose(o_, g_, opt_, true);
+    const auto runs = probe(p.point, ProbeKind::kStrength, round);
+    refit();
+    const DimensionlessMacro d = mean_of(runs);
+    const double k_n = g_.E * r / d.modulus;
+    const double rho = strength_scale(d.compressive, d.tensile, g_);
+    const Residuals res = residuals(d, k_n, rho, r, g_, true);
+    say(
+        format("strength round %d: s = %.4f, q = %.3f: residuals/tolerance E %.2f nu %.2f "
+               "sigma_c %.2f sigma_t %.2f (surrogate predicted %.2f)",
+               round, p.point.stiffness_ratio, p.point.strength_ratio, res.E, res.nu, res.sigma_c,
+               res.sigma_t, std::sqrt(p.predicted)));
+    if (res.norm2() < best) {
+      best = res.norm2();
+      o_.point = p.point;
+      o_.fit_response = d;
+      final_runs_ = runs;
+    }
+    if (res.within(opt_.acceptance)) return true;
+    // The surrogate's best point misses the tolerance and the simulation confirms it.
+    if (p.predicted > 1.0 && !res.within(1.0)) return false;
+  }
+  return false;
+}
+
+Achieved achieved_from(const std::vector<ProbeResult>& runs, const MicroParameters& m, double r) {
+  std::vector<double> E, nu, c, t;
+  for (const auto& p : runs) {
+    E.push_back(p.response.modulus * m.k_n / r);
+    nu.push_back(p.response.poisson);
+    c.push_back(p.response.compressive * m.R_n / (r * r));
+    t.push_back(p.response.tensile * m.R_n / (r * r));
+  }
+  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};
+}
+
+void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, double rho) {
+  const double r = opt_.setup.radius;
+  const Residuals res = residuals(d, k_n, rho, r, g_, true);
+  auto note = [&](const char* name, double value, double target, double residual, double tol,
+                  bool relative, const char* unit, double scale) {
+    if (std::abs(residual) <= 1.0) return;
+    const double miss = residual * tol;
+    o_.unmet.push_back(
+        relative
+            ? format("%s: %.4g %s achievable against %.4g %s (%+.1f %%, tolerance %.1f %%)", name,
+                     value / scale, unit, target / scale, unit, 100.0 * miss, 100.0 * tol)
+            : format("%s: %.4f achievable against %.4f (%+.4f, tolerance %.4f)", name, value,
+                     target, miss, tol));
+  };
+  note("E", d.modulus * k_n / r, g_.E, res.E, g_.tolerance.E, true, "MPa", 1e6);
+  note("nu", d.poisson, g_.nu, res.nu, g_.tolerance.nu, false, "", 1);
+  note("sigma_c", d.compressive * rho, g_.sigma_c, res.sigma_c, g_.tolerance.sigma_c, true, "MPa",
+       1e6);
+  note("sigma_t", d.tensile * rho, g_.sigma_t, res.sigma_t, g_.tolerance.sigma_t, true, "MPa", 1e6);
+  // The strength ratio is what the plain model cannot stretch: say how far it goes.
+  double best_ratio = 0.0, best_q = 1.0;
+  for (double lq = std::log(opt_.strength_ratio_min); lq <= std::log(opt_.strength_ratio_max);
+       lq += 0.01) {
+    const double ratio = o_.compressive(std::exp(lq)) / o_.tensile(std::exp(lq));
+    if (ratio > best_ratio) best_ratio = ratio, best_q = std::exp(lq);
+  }
+  const double target_ratio = g_.sigma_c / g_.sigma_t;
+  if (std::abs(d.compressive / d.tensile / target_ratio - 1.0) >
+      g_.tolerance.sigma_c + g_.tolerance.sigma_t)
+    o_.unmet.push_back(
+        format("sigma_c/sigma_t: at most %.2f with this contact model (at R_T/R_n "
+               "= %.2f, from the fitted curves) against %.2f",
+               best_ratio, best_q, target_ratio));
+  if (std::abs(res.nu) > 1.0)
+    o_.suggestion = "nu outside the range of k_T/k_n in [" +
+                    format("%.3g, %.3g]", opt_.stiffness_ratio_min, opt_.stiffness_ratio_max) +
+                    "; a wider packing radius ratio or a different friction changes that range";
+  else
+    o_.suggestion =
+        "bonded spheres without moment resistance fail in local tension under compression, "
+        "which caps sigma_c/sigma_t near 4-5; a contact model with rolling resistance "
+        "(moment transfer between spheres) raises sigma_c without changing sigma_t";
+}
+
+void Driver::finish_verification() {
+  int runs = 0;
+  double seconds = 0.0;
+  o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
+                       opt_.progress, opt_.output_dir);
+  o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
+  o_.laboratory_tests += runs;
+  o_.dem_seconds += seconds;
+  o_.error_E = o_.verified.E.mean / g_.E - 1.0;
+  o_.error_nu = o_.verified.nu.mean - g_.nu;
+  o_.error_sigma_c = o_.verified.sigma_c.mean / g_.sigma_c - 1.0;
+  o_.error_sigma_t = o_.verified.sigma_t.mean / g_.sigma_t - 1.0;
+}
+
+CalibrationOutcome Driver::run() {
+  elastic_phase();
+  const bool accepted = strength_phase();
+  const double r = opt_.setup.radius;
+  const DimensionlessMacro& d = o_.fit_response;
+  const double k_n = g_.E * r / d.modulus;
+  const double rho = strength_scale(d.compressive, d.tensile, g_);
+  o_.micro = {k_n, o_.point.stiffness_ratio * k_n, rho * r * r,
+              o_.point.strength_ratio * rho * r * r, g_.friction};
+  o_.fitted = achieved_from(final_runs_, o_.micro, r);
+  if (!accepted) describe_unreachable(d, k_n, rho);
+  finish_verification();
+  const TargetTolerance& t = g_.tolerance;
+  const bool within = std::abs(o_.error_E) <= t.E && std::abs(o_.error_nu) <= t.nu &&
+                      std::abs(o_.error_sigma_c) <= t.sigma_c &&
+                      std::abs(o_.error_sigma_t) <= t.sigma_t;
+  o_.status = !accepted && !o_.unmet.empty() ? CalibrationStatus::kUnreachable
+              : within                       ? CalibrationStatus::kCalibrated
+                                             : CalibrationStatus::kUnverified;
+  return o_;
+}
+
+}  // namespace
+
+Statistic statistic_of(const std::vector<double>& values) {
+  Statistic s;
+  s.values = values;
+  s.n = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  for (double v : values) s.mean += v / s.n;
+  if (s.n > 1) {
+    double sum = 0.0;
+    for (double v : values) sum += square(v - s.mean);
+    s.std = std::sqrt(sum / (s.n - 1));
+  }
+  return s;
+}
+
+const char* status_name(CalibrationStatus s) {
+  switch (s) {
+    case CalibrationStatus::kCalibrated:
+      return "calibrated";
+    case CalibrationStatus::kUnreachable:
+      return "unreachable";
+    case CalibrationStatus::kUnverified:
+      return "unverified";
+  }
+  return "unverified";
+}
+
+Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
+                const std::vector<std::uint64_t>& seeds, Journal& journal, int* runs,
+                double* seconds, const std::function<void(const std::string&)>& progress,
+                const std::string& output_dir) {
+  std::vector<VerificationResult> results(seeds.size());
+  std::vector<std::exception_ptr> errors(seeds.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string stem =
+        output_dir.empty() ? "" : output_dir + "/seed" + std::to_string(seeds[i]);
+    try {
+      results[i] = run_verification(setup, micro, seeds[i], journal, stem);
+    } catch (...) {
+      errors[i] = std::current_exception();
+      continue;
+    }
+#pragma omp critical(calibration_progress)
+    if (progress)
+      progress(
+          format("verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
+                 "MPa (%s %.1f s)",
+                 static_cast<unsigned long long>(seeds[i]), results[i].E / 1e6, results[i].nu,
+                 results[i].sigma_c / 1e6, results[i].sigma_t / 1e6,
+                 results[i].from_journal ? "journal," : "ran", results[i].seconds));
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::vector<double> E, nu, c, t;
+  for (const auto& r : results) {
+    E.push_back(r.E);
+    nu.push_back(r.nu);
+    c.push_back(r.sigma_c);
+    t.push_back(r.sigma_t);
+    if (runs && !r.from_journal) *runs += 2;
+    if (seconds && !r.from_journal) *seconds += r.seconds;
+  }
+  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};
+}
+
+CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,
+                             Journal& journal) {
+  return Driver(target, options, journal).run();
+}
+
+}  // namespace rockdem::calibrate

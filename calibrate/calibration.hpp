@@ -1,0 +1,100 @@
+#pragma once
+// The calibration driver: finds k_n, k_T, R_n, R_T at a given radius so that virtual UCS and
+// Brazilian tests show the target E, nu, sigma_c, sigma_t (docs/calibration.md).
+//
+// It searches only the dimensionless space (s = k_T/k_n, q = R_T/R_n; Huang's analysis):
+//  1. elastic-only probes at a few s give nu(s) and E r/k_n(s) (cheap: small strain, no
+//     failure, no neighbour rebuilds);
+//  2. strength probes (UCS and Brazilian to just past the peak) at that s give
+//     sigma_c r^2/R_n(q) and sigma_t r^2/R_n(q);
+//  3. Ceres fits smooth curves to the points; NLopt searches the bounded (s, q) box on them,
+//     with k_n and R_n in closed form; Ceres then solves the joint weighted least-squares
+//     problem of all four residuals; a strength probe at the proposal checks it and, if it
+//     misses, joins the data for the next round;
+//  4. the result is verified on fresh packings never used in fitting.
+// Every DEM run is journaled; a rerun of the same calibration reuses them.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "calibrate/calibration_setup.hpp"
+#include "calibrate/journal.hpp"
+#include "calibrate/response_model.hpp"
+#include "calibrate/target.hpp"
+
+namespace rockdem::calibrate {
+
+struct CalibrationOptions {
+  CalibrationSetup setup;
+  std::vector<std::uint64_t> fit_seeds{1, 2, 3};
+  std::vector<std::uint64_t> verify_seeds{1001, 1002, 1003};
+  double stiffness_ratio_min = 0.02, stiffness_ratio_max = 1.0;  ///< bounds of s [-]
+  double strength_ratio_min = 0.25, strength_ratio_max = 8.0;    ///< bounds of q [-]
+  int max_elastic_rounds = 4;   ///< elastic refinements after the initial three s values
+  int max_strength_rounds = 4;  ///< strength probes after the initial two q values
+  /// A proposal is accepted once its residuals on the fitting packings are within this
+  /// fraction of the tolerance, leaving room for the scatter of fresh packings [-].
+  double acceptance = 0.5;
+  std::function<void(const std::string&)> progress;  ///< one line per event; may be empty
+  std::string output_dir;  ///< verification tests' results and curves go here; empty: none
+};
+
+struct Statistic {
+  double mean = 0, std = 0;  ///< sample mean and standard deviation
+  int n = 0;
+  std::vector<double> values;
+};
+Statistic statistic_of(const std::vector<double>& values);
+
+/// One probe as it went into the fit (for reports): means over the fitting packings.
+struct ProbeRecord {
+  ProbeKind kind;
+  DimensionlessMicro point;
+  DimensionlessMacro mean;
+  int round;
+};
+
+enum class CalibrationStatus { kCalibrated, kUnreachable, kUnverified };
+const char* status_name(CalibrationStatus s);
+
+struct Achieved {
+  Statistic E, nu, sigma_c, sigma_t;  ///< [Pa], [-]
+};
+
+struct CalibrationOutcome {
+  CalibrationStatus status = CalibrationStatus::kUnverified;
+  MicroParameters micro;
+  DimensionlessMicro point;
+  DimensionlessMacro fit_response;  ///< mean over the fitting packings at `point`
+  Achieved fitted;                  ///< on the fitting packings, with `micro`
+  Achieved verified;                ///< on the verification packings
+  /// Relative errors of the verified means (nu: absolute) [-].
+  double error_E = 0, error_nu = 0, error_sigma_c = 0, error_sigma_t = 0;
+  std::vector<std::string> unmet;  ///< human-readable, one per target missed
+  std::string suggestion;          ///< the model option that would reach it
+  std::vector<ProbeRecord> probes;
+  ResponseCurve poisson{ResponseCurve::Form::kPoisson};
+  ResponseCurve modulus{ResponseCurve::Form::kModulus};
+  ResponseCurve compressive{ResponseCurve::Form::kStrength};
+  ResponseCurve tensile{ResponseCurve::Form::kStrength};
+  double poisson_offset = 0;  ///< nu of full tests minus the elastic curve [-]
+  double modulus_factor = 1;  ///< E of full tests over the elastic curve [-]
+  int elastic_runs = 0, strength_runs = 0, verify_runs = 0;  ///< UCS+Brazilian pairs count 1
+  int laboratory_tests = 0;                                  ///< every DEM test simulated
+  int journaled = 0;                                         ///< probes read back
+  double dem_seconds = 0;                                    ///< summed DEM wall time [s]
+};
+
+/// Runs the calibration. `journal` holds and receives the finished runs.
+CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,
+                             Journal& journal);
+
+/// Verification alone: the full UCS and Brazilian tests with `micro` on each seed; with an
+/// output folder, each test's results and curves are written there as seedN_ucs.yaml etc.
+Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
+                const std::vector<std::uint64_t>& seeds, Journal& journal, int* runs,
+                double* seconds, const std::function<void(const std::string&)>& progress,
+                const std::string& output_dir = "");
+
+}  // namespace rockdem::calibrate

@@ -1,0 +1,66 @@
+#include "calibrate/calibration_setup.hpp"
+
+#include <cmath>
+
+namespace rockdem::calibrate {
+
+double CalibrationSetup::strain_rate(double k_n, double R_n, double length) const {
+  const double stretch = R_n / (k_n * radius);
+  return dimensionless_rate * stretch / (length * std::sqrt(density * radius / k_n));
+}
+
+LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
+                         LabTest test, ProbeKind kind) {
+  const bool ucs = test == LabTest::kUcs;
+  YAML::Node n;
+  auto material = n["material"];
+  const bool elastic = kind == ProbeKind::kElastic;
+  // Elastic runs must not break: strengths far beyond any force the small strain can cause.
+  material["k_n"] = m.k_n;
+  material["k_T"] = m.k_T;
+  material["R_n"] = elastic ? m.k_n * s.radius * 1e3 : m.R_n;
+  material["R_T"] = elastic ? m.k_n * s.radius * 1e3 : m.R_T;
+  material["friction"] = m.friction;
+  material["density"] = s.density;
+  auto specimen = n["specimen"];
+  specimen["packing"] = "random";
+  specimen["shape"] = ucs ? "cylinder" : "disc";
+  specimen["diameter"] = s.diameter();
+  specimen["height"] = ucs ? s.ucs_height() : s.disc_thickness();
+  specimen["radius"] = s.radius;
+  specimen["radius_ratio"] = s.radius_ratio;
+  specimen["seed"] = seed;
+  specimen["bond_gap"] = s.bond_gap;
+  auto loading = n["loading"];
+  const double length = ucs ? s.ucs_height() : s.diameter();
+  loading["strain_rate"] = s.strain_rate(m.k_n, m.R_n, length);
+  loading["approach_factor"] = s.approach_factor;
+  if (elastic) {
+    loading["max_strain"] = s.elastic_stretches * m.R_n / (m.k_n * s.radius);
+    // The peak of an unbreakable specimen is the last sample: fit past the ramp.
+    loading["fit_low"] = 0.3;
+    loading["fit_high"] = 0.9;
+  } else {
+    loading["stop_fraction"] = s.stop_fraction;
+  }
+  n["damping"]["local"] = s.local_damping;
+  n["time_step"]["safety"] = s.time_step_safety;
+  n["output"]["snapshot"] = false;
+  n["output"]["plot"] = false;
+  n["output"]["samples"] = 1000;
+  return read_lab_config(io::ConfigNode(n, "<calibration>", ""), test);
+}
+
+MicroParameters probe_micro(const CalibrationSetup& s, const DimensionlessMicro& p, double E_target,
+                            double sigma_t_target) {
+  // Typical dimensionless responses (docs/scaling.md): E r / k_n ~ 0.4, sigma_t r^2 / R_n ~ 0.5.
+  MicroParameters m;
+  m.k_n = E_target * s.radius / 0.4;
+  m.R_n = sigma_t_target * s.radius * s.radius / 0.5;
+  m.k_T = p.stiffness_ratio * m.k_n;
+  m.R_T = p.strength_ratio * m.R_n;
+  m.friction = p.friction;
+  return m;
+}
+
+}  // namespace rockdem::calibrate

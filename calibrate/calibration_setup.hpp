@@ -1,0 +1,59 @@
+#pragma once
+// Everything about the virtual specimens and their loading that a calibration holds fixed,
+// and the laboratory configurations it derives for one dimensionless point. The same setup is
+// written into PARAMS.yaml, so `rockdem verify` runs exactly the tests that were fitted.
+#include <cstdint>
+#include <string>
+
+#include "calibrate/lab_config.hpp"
+#include "calibrate/scaling.hpp"
+
+namespace rockdem::calibrate {
+
+struct CalibrationSetup {
+  double radius = 0;           ///< mean particle radius [m]
+  double resolution = 14;      ///< particles across the specimen diameter, D / (2 r) [-]
+  double radius_ratio = 1.5;   ///< r_max / r_min [-]
+  double density = 0;          ///< [kg/m^3]
+  double bond_gap = 0.1;       ///< bonding gap tolerance, x mean pair radius [-]
+  double local_damping = 0.7;  ///< Cundall local damping [-]
+  double time_step_safety = 0.8;
+  /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:
+  /// the platen speed against the sound speed of the lattice, per bond breaking stretch.
+  /// Held fixed, a test with other k_n, R_n or density is the same motion with displacements
+  /// scaled by R_n / (k_n r) (exact but for the geometric nonlinearity of strains ~1e-3), so
+  /// the dimensionless responses of probe runs are those of the final parameters. 2e-3 is the
+  /// default sandstone case's 2.5 /s, within 1 % of the half rate.
+  double dimensionless_rate = 2e-3;
+  double approach_factor = 4.0;  ///< faster closure until the first bond breaks [-]
+  /// Strength runs stop once below this fraction of the peak (as the lab tests' default: a
+  /// higher one stops small Brazilian discs at a local drop before the true peak) [-].
+  double stop_fraction = 0.7;
+  /// Platen strain of the elastic-only runs, in bond breaking stretches R_n / (k_n r) [-].
+  double elastic_stretches = 4.0;
+
+  double diameter() const { return 2.0 * radius * resolution; }  ///< UCS and Brazilian [m]
+  double ucs_height() const { return 2.0 * diameter(); }
+  double disc_thickness() const { return 0.5 * diameter(); }
+  /// The strain rate [1/s] of a test of length `length` [m] with normal stiffness k_n [N/m]
+  /// and bond strength R_n [N].
+  double strain_rate(double k_n, double R_n, double length) const;
+};
+
+/// Which runs a laboratory configuration is for.
+enum class ProbeKind {
+  kElastic,   ///< UCS with unbreakable bonds to a small strain: E and nu only
+  kStrength,  ///< UCS and Brazilian to just past the peak: all four properties
+  kVerify,    ///< the full tests with the final parameters, as a user would run them
+};
+
+/// The UCS or Brazilian configuration for micro-parameters `micro` on packing `seed`.
+LabConfig lab_config_for(const CalibrationSetup& setup, const MicroParameters& micro,
+                         std::uint64_t seed, LabTest test, ProbeKind kind);
+
+/// Reference stiffness and strength at which dimensionless points are simulated: any value
+/// gives the same dimensionless answer (docs/scaling.md); these keep the numbers physical.
+MicroParameters probe_micro(const CalibrationSetup& setup, const DimensionlessMicro& point,
+                            double E_target, double sigma_t_target);
+
+}  // namespace rockdem::calibrate

@@ -1,0 +1,248 @@
+#include "calibrate/params_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+#include "io/atomic_file.hpp"
+
+namespace rockdem::calibrate {
+namespace {
+
+std::string with_unit(double value, const char* unit) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.10g %s", value, unit);
+  return buffer;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buffer;
+}
+
+void emit_statistic(YAML::Emitter& y, const char* key, const Statistic& s, double scale,
+                    const char* unit) {
+  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (scale == 1.0) {
+    y << YAML::Key << "mean" << YAML::Value << s.mean << YAML::Key << "std" << YAML::Value << s.std;
+  } else {
+    y << YAML::Key << "mean" << YAML::Value << with_unit(s.mean / scale, unit) << YAML::Key << "std"
+      << YAML::Value << with_unit(s.std / scale, unit);
+  }
+  y << YAML::Key << "n" << YAML::Value << s.n << YAML::EndMap;
+}
+
+void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
+  y << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  emit_statistic(y, "E", a.E, 1e6, "MPa");
+  emit_statistic(y, "nu", a.nu, 1.0, "");
+  emit_statistic(y, "sigma_c", a.sigma_c, 1e6, "MPa");
+  emit_statistic(y, "sigma_t", a.sigma_t, 1e6, "MPa");
+  y << YAML::EndMap;
+}
+
+void emit_target(YAML::Emitter& y, const CalibrationTarget& g) {
+  y << YAML::Key << "target" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
+    << YAML::Value << with_unit(g.E / 1e6, "MPa") << YAML::Key << "nu" << YAML::Value << g.nu
+    << YAML::Key << "sigma_c" << YAML::Value << with_unit(g.sigma_c / 1e6, "MPa") << YAML::Key
+    << "sigma_t" << YAML::Value << with_unit(g.sigma_t / 1e6, "MPa") << YAML::EndMap;
+  y << YAML::Key << "tolerance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
+    << YAML::Value << g.tolerance.E << YAML::Key << "nu" << YAML::Value << g.tolerance.nu
+    << YAML::Key << "sigma_c" << YAML::Value << g.tolerance.sigma_c << YAML::Key << "sigma_t"
+    << YAML::Value << g.tolerance.sigma_t << YAML::EndMap << YAML::Comment("relative, nu absolute");
+}
+
+void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds) {
+  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (auto s : seeds) y << s;
+  y << YAML::EndSeq;
+}
+
+}  // namespace
+
+bool within_tolerance(const CalibrationTarget& g, const Achieved& a) {
+  return std::abs(a.E.mean / g.E - 1.0) <= g.tolerance.E &&
+         std::abs(a.nu.mean - g.nu) <= g.tolerance.nu &&
+         std::abs(a.sigma_c.mean / g.sigma_c - 1.0) <= g.tolerance.sigma_c &&
+         std::abs(a.sigma_t.mean / g.sigma_t - 1.0) <= g.tolerance.sigma_t;
+}
+
+void write_params(const std::string& path, const CalibrationTarget& g, const CalibrationOptions& o,
+                  const CalibrationOutcome& c, const ParamsProvenance& p) {
+  const CalibrationSetup& s = o.setup;
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::Comment("rockdem calibrate: micro-parameters fitted to " + g.source);
+  y << YAML::BeginMap;
+  y << YAML::Key << "rock" << YAML::Value << g.rock;
+  y << YAML::Key << "status" << YAML::Value << status_name(c.status);
+  y << YAML::Key << "material" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "k_n" << YAML::Value << with_unit(c.micro.k_n, "N/m");
+  y << YAML::Key << "k_T" << YAML::Value << with_unit(c.micro.k_T, "N/m");
+  y << YAML::Key << "R_n" << YAML::Value << with_unit(c.micro.R_n, "N");
+  y << YAML::Key << "R_T" << YAML::Value << with_unit(c.micro.R_T, "N");
+  y << YAML::Key << "friction" << YAML::Value << c.micro.friction;
+  y << YAML::Key << "density" << YAML::Value << with_unit(s.density, "kg/m^3");
+  y << YAML::EndMap << YAML::Comment("usable as the material: of a ucs, brazilian or cut config");
+  y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "radius" << YAML::Value << with_unit(s.radius * 1e3, "mm");
+  y << YAML::Key << "radius_ratio" << YAML::Value << s.radius_ratio;
+  y << YAML::Key << "resolution" << YAML::Value << s.resolution
+    << YAML::Comment("particles across the specimen diameter, D/(2r)");
+  y << YAML::Key << "bond_gap" << YAML::Value << s.bond_gap;
+  y << YAML::Key << "ucs" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "shape"
+    << YAML::Value << "cylinder" << YAML::Key << "diameter" << YAML::Value
+    << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
+    << with_unit(s.ucs_height() * 1e3, "mm") << YAML::EndMap;
+  y << YAML::Key << "brazilian" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "shape" << YAML::Value << "disc" << YAML::Key << "diameter" << YAML::Value
+    << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
+    << with_unit(s.disc_thickness() * 1e3, "mm") << YAML::EndMap;
+  y << YAML::EndMap;
+  y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "local"
+    << YAML::Value << s.local_damping << YAML::Key << "viscous" << YAML::Value << 0.0
+    << YAML::EndMap;
+  y << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "dimensionless_rate" << YAML::Value << s.dimensionless_rate
+    << YAML::Comment("strain rate x H x sqrt(density r / k_n) x k_n r / R_n");
+  y << YAML::Key << "ucs_strain_rate" << YAML::Value
+    << with_unit(s.strain_rate(c.micro.k_n, c.micro.R_n, s.ucs_height()), "1/s");
+  y << YAML::Key << "brazilian_strain_rate" << YAML::Value
+    << with_unit(s.strain_rate(c.micro.k_n, c.micro.R_n, s.diameter()), "1/s");
+  y << YAML::Key << "approach_factor" << YAML::Value << s.approach_factor;
+  y << YAML::EndMap;
+  y << YAML::Key << "time_step" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "safety" << YAML::Value << s.time_step_safety << YAML::EndMap;
+  y << YAML::Key << "dimensionless" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "k_T/k_n" << YAML::Value << c.point.stiffness_ratio;
+  y << YAML::Key << "R_T/R_n" << YAML::Value << c.point.strength_ratio;
+  y << YAML::Key << "E r/k_n" << YAML::Value << c.fit_response.modulus;
+  y << YAML::Key << "sigma_c r^2/R_n" << YAML::Value << c.fit_response.compressive;
+  y << YAML::Key << "sigma_t r^2/R_n" << YAML::Value << c.fit_response.tensile;
+  y << YAML::EndMap << YAML::Comment("means over the fitting packings");
+  emit_target(y, g);
+  emit_achieved(y, "achieved", c.verified);
+  y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
+    << YAML::Value << c.error_E << YAML::Key << "nu" << YAML::Value << c.error_nu << YAML::Key
+    << "sigma_c" << YAML::Value << c.error_sigma_c << YAML::Key << "sigma_t" << YAML::Value
+    << c.error_sigma_t << YAML::EndMap
+    << YAML::Comment("verified means against targets; relative, nu absolute");
+  y << YAML::Key << "fitting" << YAML::Value << YAML::BeginMap;
+  emit_seeds(y, "seeds", o.fit_seeds);
+  emit_achieved(y, "achieved", c.fitted);
+  y << YAML::EndMap;
+  y << YAML::Key << "verification" << YAML::Value << YAML::BeginMap;
+  emit_seeds(y, "seeds", o.verify_seeds);
+  y << YAML::EndMap;
+  if (c.status == CalibrationStatus::kUnreachable) {
+    y << YAML::Key << "unreachable" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "unmet" << YAML::Value << c.unmet;
+    y << YAML::Key << "closest_point" << YAML::Value
+      << "the material above: the weighted least-squares compromise";
+    y << YAML::Key << "model_option" << YAML::Value << c.suggestion;
+    y << YAML::EndMap;
+  }
+  y << YAML::Key << "cost" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "elastic_probes" << YAML::Value << c.elastic_runs
+    << YAML::Comment("small-strain UCS, unbreakable bonds");
+  y << YAML::Key << "strength_probes" << YAML::Value << c.strength_runs
+    << YAML::Comment("UCS + Brazilian to just past the peak");
+  y << YAML::Key << "verification_runs" << YAML::Value << c.verify_runs
+    << YAML::Comment("full UCS + Brazilian");
+  y << YAML::Key << "full_runs" << YAML::Value << c.strength_runs + c.verify_runs;
+  y << YAML::Key << "laboratory_tests_simulated" << YAML::Value << c.laboratory_tests
+    << YAML::Comment("this invocation; journaled runs are not repeated");
+  y << YAML::Key << "journaled_probes_reused" << YAML::Value << c.journaled;
+  y << YAML::Key << "dem_seconds" << YAML::Value << c.dem_seconds;
+  y << YAML::Key << "wall_seconds" << YAML::Value << p.wall_seconds;
+  y << YAML::Key << "threads" << YAML::Value << p.threads;
+  y << YAML::EndMap;
+  y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "rockdem" << YAML::Value << ROCKDEM_VERSION;
+  y << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT;
+  y << YAML::Key << "date" << YAML::Value << utc_now();
+  y << YAML::Key << "target_file" << YAML::Value << p.target_file;
+  y << YAML::Key << "command" << YAML::Value << p.command;
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  io::write_file_atomically(path, std::string(y.c_str()) + "\n");
+}
+
+ParamsFile read_params(const io::ConfigNode& root) {
+  using io::Range;
+  namespace dim = io::dim;
+  ParamsFile f;
+  f.rock = root.text("rock", {}, "rock");
+  f.status = root.text("status", {"calibrated", "unreachable", "unverified"});
+  const io::ConfigNode m = root.section("material");
+  if (!root.has("material")) root.fail("material", "is missing");
+  f.micro.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
+  f.micro.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
+  f.micro.R_n = m.quantity("R_n", dim::kForce, Range::positive());
+  f.micro.R_T = m.quantity("R_T", dim::kForce, Range::positive());
+  f.micro.friction = m.number("friction", Range::closed(0.0, 10.0));
+  CalibrationSetup& s = f.setup;
+  s.density = m.quantity("density", dim::kDensity, Range::positive());
+  if (!root.has("specimen")) root.fail("specimen", "is missing");
+  const io::ConfigNode sp = root.section("specimen");
+  s.radius = sp.quantity("radius", dim::kLength, Range::positive());
+  s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
+  s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
+  s.bond_gap = sp.number("bond_gap", Range::closed(0.0, 1.0));
+  s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
+  const io::ConfigNode l = root.section("loading");
+  s.dimensionless_rate =
+      l.number("dimensionless_rate", Range::open(0.0, 1.0), s.dimensionless_rate);
+  s.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), s.approach_factor);
+  s.time_step_safety =
+      root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.8);
+  if (!root.has("target")) root.fail("target", "is missing");
+  const io::ConfigNode t = root.section("target");
+  f.target.rock = f.rock;
+  f.target.source = root.file();
+  f.target.E = t.quantity("E", dim::kPressure, Range::positive());
+  f.target.nu = t.number("nu", Range::open(0.0, 0.5));
+  f.target.sigma_c = t.quantity("sigma_c", dim::kPressure, Range::positive());
+  f.target.sigma_t = t.quantity("sigma_t", dim::kPressure, Range::positive());
+  f.target.density = s.density;
+  f.target.friction = f.micro.friction;
+  const io::ConfigNode tol = root.section("tolerance");
+  f.target.tolerance.E = tol.number("E", Range::open(0.0, 1.0), 0.02);
+  f.target.tolerance.nu = tol.number("nu", Range::open(0.0, 0.5), 0.01);
+  f.target.tolerance.sigma_c = tol.number("sigma_c", Range::open(0.0, 1.0), 0.03);
+  f.target.tolerance.sigma_t = tol.number("sigma_t", Range::open(0.0, 1.0), 0.03);
+  for (long v : root.section("fitting").integer_list("seeds", 0, 1L << 40, {1, 2, 3}))
+    f.fit_seeds.push_back(static_cast<std::uint64_t>(v));
+  for (long v : root.section("verification").integer_list("seeds", 0, 1L << 40, {1001, 1002, 1003}))
+    f.verify_seeds.push_back(static_cast<std::uint64_t>(v));
+  return f;
+}
+
+std::string verify_report_yaml(const ParamsFile& p, const Achieved& a,
+                               const std::vector<std::uint64_t>& seeds, bool within) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(10);
+  y << YAML::BeginMap;
+  y << YAML::Key << "rock" << YAML::Value << p.rock;
+  y << YAML::Key << "params" << YAML::Value << p.target.source;
+  y << YAML::Key << "within_tolerance" << YAML::Value << within;
+  emit_seeds(y, "seeds", seeds);
+  emit_achieved(y, "achieved", a);
+  emit_target(y, p.target);
+  y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
+    << YAML::Value << a.E.mean / p.target.E - 1.0 << YAML::Key << "nu" << YAML::Value
+    << a.nu.mean - p.target.nu << YAML::Key << "sigma_c" << YAML::Value
+    << a.sigma_c.mean / p.target.sigma_c - 1.0 << YAML::Key << "sigma_t" << YAML::Value
+    << a.sigma_t.mean / p.target.sigma_t - 1.0 << YAML::EndMap;
+  y << YAML::Key << "provenance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "rockdem" << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value
+    << ROCKDEM_COMMIT << YAML::Key << "date" << YAML::Value << utc_now() << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+}  // namespace rockdem::calibrate

@@ -1,0 +1,44 @@
+#pragma once
+// PARAMS.yaml: the calibrated micro-parameters with units, the specimen and loading settings
+// the fit held, the targets, what was achieved, the cost and the provenance. Its `material:`
+// section is a valid `material:` of a UCS, Brazilian or cutting configuration.
+#include <string>
+
+#include "calibrate/calibration.hpp"
+#include "calibrate/target.hpp"
+
+namespace rockdem::calibrate {
+
+struct ParamsProvenance {
+  std::string target_file;
+  std::string command;
+  int threads = 1;
+  double wall_seconds = 0;  ///< whole calibration [s]
+};
+
+/// Writes PARAMS.yaml atomically.
+void write_params(const std::string& path, const CalibrationTarget& target,
+                  const CalibrationOptions& options, const CalibrationOutcome& outcome,
+                  const ParamsProvenance& provenance);
+
+/// What `rockdem verify` needs back from a PARAMS.yaml.
+struct ParamsFile {
+  std::string rock;
+  std::string status;
+  MicroParameters micro;
+  CalibrationSetup setup;
+  CalibrationTarget target;  ///< E, nu, sigma_c, sigma_t and tolerance
+  std::vector<std::uint64_t> fit_seeds, verify_seeds;
+};
+
+/// Reads and validates PARAMS.yaml; throws io::InputError naming file, key and range.
+ParamsFile read_params(const io::ConfigNode& root);
+
+/// REPORT.yaml of `rockdem verify`: achieved (mean, std, n, values) and target.
+std::string verify_report_yaml(const ParamsFile& params, const Achieved& achieved,
+                               const std::vector<std::uint64_t>& seeds, bool within);
+
+/// Whether the means are within the target tolerance.
+bool within_tolerance(const CalibrationTarget& target, const Achieved& achieved);
+
+}  // namespace rockdem::calibrate

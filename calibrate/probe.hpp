@@ -1,0 +1,46 @@
+#pragma once
+// One DEM measurement of the dimensionless response at a point, on one packing, journaled:
+// a run already in the journal is read back instead of simulated.
+#include <cstdint>
+#include <string>
+
+#include "calibrate/calibration_setup.hpp"
+#include "calibrate/journal.hpp"
+
+namespace rockdem::calibrate {
+
+struct ProbeResult {
+  DimensionlessMacro response;  ///< elastic probes leave compressive and tensile at 0
+  double seconds = 0;           ///< wall time of the DEM runs [s] (as first run, if journaled)
+  double steps = 0;             ///< time steps of all its tests
+  int dem_runs = 0;             ///< laboratory tests this probe ran (0 if journaled)
+  bool from_journal = false;
+};
+
+/// Everything a probe's result depends on, as text: the journal key.
+std::string probe_key(const CalibrationSetup& setup, const DimensionlessMicro& point,
+                      std::uint64_t seed, ProbeKind kind);
+
+/// Runs (or reads back) the probe; k_n and R_n are probe_micro's reference values.
+ProbeResult run_probe(const CalibrationSetup& setup, const DimensionlessMicro& point,
+                      std::uint64_t seed, ProbeKind kind, double E_target, double sigma_t_target,
+                      Journal& journal);
+
+}  // namespace rockdem::calibrate
+
+namespace rockdem::calibrate {
+
+struct VerificationResult {
+  double E = 0, nu = 0, sigma_c = 0, sigma_t = 0;  ///< [Pa], [-]
+  double seconds = 0;
+  bool from_journal = false;
+};
+
+/// The full UCS and Brazilian tests (ProbeKind::kVerify) with micro-parameters `micro`. With
+/// an output stem, each test's RESULT.yaml, curves (CSV, PNG) and breaks go to
+/// STEM_ucs.yaml, STEM_brazilian.yaml and their companions.
+VerificationResult run_verification(const CalibrationSetup& setup, const MicroParameters& micro,
+                                    std::uint64_t seed, Journal& journal,
+                                    const std::string& output_stem = "");
+
+}  // namespace rockdem::calibrate
