@@ -27,8 +27,9 @@ struct Surrogate {
   const CalibrationOutcome* o;
   double nu(double s) const { return o->poisson(s) + o->poisson_offset; }
   double modulus(double s) const { return o->modulus(s) * o->modulus_factor; }
-  double compressive(double q) const { return o->compressive(q); }
-  double tensile(double q) const { return o->tensile(q); }
+  double z(double stretch) const { return std::log(stretch / o->stretch_reference); }
+  double compressive(double q, double stretch) const { return o->compressive(q, z(stretch)); }
+  double tensile(double q, double stretch) const { return o->tensile(q, z(stretch)); }
 };
 
 // R_n / r^2 that best fits both strengths for dimensionless strengths c, t (weighted least
@@ -72,13 +73,27 @@ struct ReducedProblem {
     const double q = std::exp(with_strength ? x[1] : fixed_log_q);
     DimensionlessMacro d{model.modulus(s), model.nu(s), 0, 0};
     double rho = 1.0;
-    if (with_strength) {
-      d.compressive = model.compressive(q);
-      d.tensile = model.tensile(q);
-      rho = strength_scale(d.compressive, d.tensile, *target);
-    }
+    if (with_strength) rho = solve_stretch(model, *target, q, &d);
     const double r = 1.0;  // k_n in units of E r: the E residual is zero by construction
     return residuals(d, target->E * r / d.modulus, rho, r, *target, with_strength).norm2();
+  }
+
+  // The strengths depend on the breaking stretch beta = R_n/(k_n r) = rho E* / E, which
+  // depends on the strengths: a fixed point, contracting since |d ln sigma / d ln beta| < 1.
+  // Fills d's strengths, returns rho = R_n / r^2.
+  static double solve_stretch(const Surrogate& model, const CalibrationTarget& g, double q,
+                              DimensionlessMacro* d, double* stretch_out = nullptr) {
+    double stretch = model.o->stretch_reference, rho = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      d->compressive = model.compressive(q, stretch);
+      d->tensile = model.tensile(q, stretch);
+      rho = strength_scale(d->compressive, d->tensile, g);
+      const double next = rho * d->modulus / g.E;
+      if (std::abs(next / stretch - 1.0) < 1e-12) break;
+      stretch = next;
+    }
+    if (stretch_out) *stretch_out = stretch;
+    return rho;
   }
 };
 
@@ -117,8 +132,9 @@ struct JointResidual {
   bool operator()(const double* const* p, double* out) const {
     const double s = std::exp(p[0][0]), q = std::exp(p[0][1]);
     const double k_n = std::exp(p[0][2]), rho = std::exp(p[0][3]);
-    const DimensionlessMacro d{model.modulus(s), model.nu(s), model.compressive(q),
-                               model.tensile(q)};
+    const double stretch = rho * radius / k_n;
+    const DimensionlessMacro d{model.modulus(s), model.nu(s), model.compressive(q, stretch),
+                               model.tensile(q, stretch)};
     const Residuals r = residuals(d, k_n, rho, radius, *target, true);
     out[0] = r.E;
     out[1] = r.nu;
@@ -149,10 +165,12 @@ Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
   p.point = {std::exp(x[0]), with_strength ? std::exp(x[1]) : o.point.strength_ratio, g.friction};
   const double r = opt.setup.radius;
   p.k_n = g.E * r / model.modulus(p.point.stiffness_ratio);
-  p.rho = with_strength ? strength_scale(model.compressive(p.point.strength_ratio),
-                                         model.tensile(p.point.strength_ratio), g)
-                        : 1.0;
-  if (!with_strength) return p;
+  if (!with_strength) {
+    p.rho = o.stretch_reference * p.k_n / r;
+    return p;
+  }
+  DimensionlessMacro d{model.modulus(p.point.stiffness_ratio), 0, 0, 0};
+  p.rho = ReducedProblem::solve_stretch(model, g, p.point.strength_ratio, &d);
   std::vector<double> params{x[0], x[1], std::log(p.k_n), std::log(p.rho)};
   ceres::Problem problem;
   auto* cost = new ceres::DynamicNumericDiffCostFunction<JointResidual, ceres::CENTRAL>(
@@ -197,7 +215,16 @@ class Driver {
   CalibrationOutcome run();
 
  private:
-  std::vector<ProbeResult> probe(const DimensionlessMicro& p, ProbeKind kind, int round);
+  std::vector<ProbeResult> probe(const MicroParameters& m, ProbeKind kind, int round);
+  MicroParameters micro_at(const DimensionlessMicro& p, double k_n, double rho) const {
+    const double r2 = opt_.setup.radius * opt_.setup.radius;
+    return {k_n, p.stiffness_ratio * k_n, rho * r2, p.strength_ratio * rho * r2, p.friction};
+  }
+  // k_n from the target E on the (corrected) elastic curve, R_n at the reference stretch.
+  MicroParameters first_guess(const DimensionlessMicro& p) const {
+    const double k_n = g_.E * opt_.setup.radius / Surrogate{&o_}.modulus(p.stiffness_ratio);
+    return micro_at(p, k_n, o_.stretch_reference * k_n / opt_.setup.radius);
+  }
   void refit();
   void say(const std::string& line) const {
     if (opt_.progress) opt_.progress(line);
@@ -213,9 +240,34 @@ class Driver {
   CalibrationOutcome o_;
   std::vector<std::pair<double, ProbeResult>> full_runs_;  // s and result, for the corrections
   std::vector<ProbeResult> final_runs_;                    // strength probes at o_.point
+  double final_k_n_ = 0, final_rho_ = 0;
+  double final_scale_c_ = 1, final_scale_t_ = 1;  // stretch corrections of the final probe
+
+  // The micro-parameters that a measured response calls for (k_n from E, R_n from the
+  // strengths) break at a slightly different stretch than the probe did: carry the measured
+  // strengths over to that stretch with the fitted slopes (a fixed point).
+  DimensionlessMacro corrected_response(const DimensionlessMacro& measured, double stretch,
+                                        double* k_n, double* rho) const {
+    const double r = opt_.setup.radius;
+    DimensionlessMacro d = measured;
+    *k_n = g_.E * r / d.modulus;
+    const double gc = o_.compressive.coefficients()[2], gt = o_.tensile.coefficients()[2];
+    double next = stretch;
+    for (int k = 0; k < 40; ++k) {
+      const double z = std::log(next / stretch);
+      d.compressive = measured.compressive * std::exp(gc * z);
+      d.tensile = measured.tensile * std::exp(gt * z);
+      *rho = strength_scale(d.compressive, d.tensile, g_);
+      const double updated = *rho * r / *k_n;
+      if (std::abs(updated / next - 1.0) < 1e-12) break;
+      next = updated;
+    }
+    return d;
+  }
 };
 
-std::vector<ProbeResult> Driver::probe(const DimensionlessMicro& p, ProbeKind kind, int round) {
+std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind, int round) {
+  const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   const auto& seeds = opt_.fit_seeds;
   std::vector<ProbeResult> runs(seeds.size());
   std::vector<std::exception_ptr> errors(seeds.size());
@@ -224,7 +276,7 @@ std::vector<ProbeResult> Driver::probe(const DimensionlessMicro& p, ProbeKind ki
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     try {
-      runs[i] = run_probe(opt_.setup, p, seeds[i], kind, g_.E, g_.sigma_t, journal_);
+      runs[i] = run_probe(opt_.setup, m, seeds[i], kind, journal_);
     } catch (...) {
       errors[i] = std::current_exception();
       continue;
@@ -247,7 +299,7 @@ std::vector<ProbeResult> Driver::probe(const DimensionlessMicro& p, ProbeKind ki
     (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
     if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r});
   }
-  o_.probes.push_back({kind, p, mean_of(runs), round});
+  o_.probes.push_back({kind, p, mean_of(runs), round, m.R_n / (m.k_n * opt_.setup.radius)});
   return runs;
 }
 
@@ -261,8 +313,9 @@ void Driver::refit() {
       nu.push_back({s, p.mean.poisson, std::sqrt(n) / 0.005});
       modulus.push_back({s, p.mean.modulus, std::sqrt(n) / (0.02 * p.mean.modulus)});
     } else {
-      compressive.push_back({q, p.mean.compressive, std::sqrt(n) / (0.04 * p.mean.compressive)});
-      tensile.push_back({q, p.mean.tensile, std::sqrt(n) / (0.05 * p.mean.tensile)});
+      const double z = std::log(p.stretch / o_.stretch_reference);
+      compressive.push_back({q, p.mean.compressive, std::sqrt(n) / (0.04 * p.mean.compressive), z});
+      tensile.push_back({q, p.mean.tensile, std::sqrt(n) / (0.05 * p.mean.tensile), z});
     }
   }
   o_.poisson.fit(nu);
@@ -284,11 +337,15 @@ void Driver::refit() {
 
 void Driver::elastic_phase() {
   o_.point = {0.2, 1.0, g_.friction};
-  for (double s : {0.05, 0.2, 0.8}) probe({s, 1.0, g_.friction}, ProbeKind::kElastic, 0);
+  // A typical E r/k_n over sigma_t r^2/R_n of bonded spheres (docs/scaling.md): the first
+  // guess of the breaking stretch, refined by every strength probe.
+  o_.stretch_reference = 4.0 * g_.sigma_t / g_.E;
+  for (double s : {0.05, 0.2, 0.8})
+    probe(first_guess({s, 1.0, g_.friction}), ProbeKind::kElastic, 0);
   refit();
   for (int round = 1; round <= opt_.max_elastic_rounds; ++round) {
     const Proposal p = propose(o_, g_, opt_, false);
-    const auto runs = probe(p.point, ProbeKind::kElastic, round);
+    const auto runs = probe(first_guess(p.point), ProbeKind::kElastic, round);
     refit();
     o_.point = p.point;
     const double miss = std::abs(mean_of(runs).poisson - g_.nu) / g_.tolerance.nu;
@@ -301,17 +358,17 @@ void Driver::elastic_phase() {
 // Returns true when the proposal met the acceptance on the fitting packings.
 bool Driver::strength_phase() {
   const double s = o_.point.stiffness_ratio;
-  for (double q : {1.0, 3.0}) probe({s, q, g_.friction}, ProbeKind::kStrength, 0);
+  for (double q : {1.0, 3.0}) probe(first_guess({s, q, g_.friction}), ProbeKind::kStrength, 0);
   refit();
   double best = 1e300;
   const double r = opt_.setup.radius;
   for (int round = 1; round <= opt_.max_strength_rounds; ++round) {
     const Proposal p = propose(o_, g_, opt_, true);
-    const auto runs = probe(p.point, ProbeKind::kStrength, round);
+    const MicroParameters m = micro_at(p.point, p.k_n, p.rho);
+    const auto runs = probe(m, ProbeKind::kStrength, round);
     refit();
-    const DimensionlessMacro d = mean_of(runs);
-    const double k_n = g_.E * r / d.modulus;
-    const double rho = strength_scale(d.compressive, d.tensile, g_);
+    double k_n = 0.0, rho = 0.0;
+    const DimensionlessMacro d = corrected_response(mean_of(runs), m.R_n / (m.k_n * r), &k_n, &rho);
     const Residuals res = residuals(d, k_n, rho, r, g_, true);
     say(
         format("strength round %d: s = %.4f, q = %.3f: residuals/tolerance E %.2f nu %.2f "
@@ -322,7 +379,11 @@ bool Driver::strength_phase() {
       best = res.norm2();
       o_.point = p.point;
       o_.fit_response = d;
+      final_k_n_ = k_n;
+      final_rho_ = rho;
       final_runs_ = runs;
+      final_scale_c_ = d.compressive / mean_of(runs).compressive;
+      final_scale_t_ = d.tensile / mean_of(runs).tensile;
     }
     if (res.within(opt_.acceptance)) return true;
     // The surrogate's best point misses the tolerance and the simulation confirms it.
@@ -405,11 +466,15 @@ CalibrationOutcome Driver::run() {
   const bool accepted = strength_phase();
   const double r = opt_.setup.radius;
   const DimensionlessMacro& d = o_.fit_response;
-  const double k_n = g_.E * r / d.modulus;
-  const double rho = strength_scale(d.compressive, d.tensile, g_);
-  o_.micro = {k_n, o_.point.stiffness_ratio * k_n, rho * r * r,
-              o_.point.strength_ratio * rho * r * r, g_.friction};
-  o_.fitted = achieved_from(final_runs_, o_.micro, r);
+  const double k_n = final_k_n_, rho = final_rho_;
+  o_.micro = micro_at(o_.point, k_n, rho);
+  o_.stretch = o_.micro.R_n / (o_.micro.k_n * r);
+  auto corrected = final_runs_;
+  for (auto& run : corrected) {
+    run.response.compressive *= final_scale_c_;
+    run.response.tensile *= final_scale_t_;
+  }
+  o_.fitted = achieved_from(corrected, o_.micro, r);
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
   const TargetTolerance& t = g_.tolerance;

@@ -53,6 +53,7 @@ struct ProbeRecord {
   DimensionlessMicro point;
   DimensionlessMacro mean;
   int round;
+  double stretch;  ///< breaking stretch R_n / (k_n r) the probe ran at [-]
 };
 
 enum class CalibrationStatus { kCalibrated, kUnreachable, kUnverified };
@@ -78,8 +79,10 @@ struct CalibrationOutcome {
   ResponseCurve modulus{ResponseCurve::Form::kModulus};
   ResponseCurve compressive{ResponseCurve::Form::kStrength};
   ResponseCurve tensile{ResponseCurve::Form::kStrength};
-  double poisson_offset = 0;  ///< nu of full tests minus the elastic curve [-]
-  double modulus_factor = 1;  ///< E of full tests over the elastic curve [-]
+  double stretch_reference = 0;  ///< beta_0 of the strength curves' z = ln(beta / beta_0) [-]
+  double stretch = 0;            ///< R_n / (k_n r) of the result [-]
+  double poisson_offset = 0;     ///< nu of full tests minus the elastic curve [-]
+  double modulus_factor = 1;     ///< E of full tests over the elastic curve [-]
   int elastic_runs = 0, strength_runs = 0, verify_runs = 0;  ///< UCS+Brazilian pairs count 1
   int laboratory_tests = 0;                                  ///< every DEM test simulated
   int journaled = 0;                                         ///< probes read back

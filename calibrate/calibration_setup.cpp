@@ -51,16 +51,4 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   return read_lab_config(io::ConfigNode(n, "<calibration>", ""), test);
 }
 
-MicroParameters probe_micro(const CalibrationSetup& s, const DimensionlessMicro& p, double E_target,
-                            double sigma_t_target) {
-  // Typical dimensionless responses (docs/scaling.md): E r / k_n ~ 0.4, sigma_t r^2 / R_n ~ 0.5.
-  MicroParameters m;
-  m.k_n = E_target * s.radius / 0.4;
-  m.R_n = sigma_t_target * s.radius * s.radius / 0.5;
-  m.k_T = p.stiffness_ratio * m.k_n;
-  m.R_T = p.strength_ratio * m.R_n;
-  m.friction = p.friction;
-  return m;
-}
-
 }  // namespace rockdem::calibrate

@@ -51,9 +51,4 @@ enum class ProbeKind {
 LabConfig lab_config_for(const CalibrationSetup& setup, const MicroParameters& micro,
                          std::uint64_t seed, LabTest test, ProbeKind kind);
 
-/// Reference stiffness and strength at which dimensionless points are simulated: any value
-/// gives the same dimensionless answer (docs/scaling.md); these keep the numbers physical.
-MicroParameters probe_micro(const CalibrationSetup& setup, const DimensionlessMicro& point,
-                            double E_target, double sigma_t_target);
-
 }  // namespace rockdem::calibrate

@@ -13,7 +13,8 @@ namespace dim = io::dim;
 
 MaterialConfig read_material(const ConfigNode& m) {
   // Parameter files written by the calibration carry extra keys; they are accepted here.
-  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density", "rolling_friction"});
+  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density", "rolling_friction",
+                "bond_shear_friction"});
   MaterialConfig c;
   c.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
   c.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
@@ -22,6 +23,7 @@ MaterialConfig read_material(const ConfigNode& m) {
   c.friction = m.number("friction", Range::closed(0.0, 10.0), 0.5);
   c.density = m.quantity("density", dim::kDensity, Range::positive());
   c.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
+  c.bond_shear_friction = m.number("bond_shear_friction", Range::closed(0.0, 10.0), 0.0);
   return c;
 }
 
@@ -101,7 +103,12 @@ LoadingConfig read_loading(const ConfigNode& l, const MaterialConfig& m) {
 
 kernel::SimulationOptions kernel_options(const LabConfig& c) {
   kernel::SimulationOptions o = c.kernel;
-  o.bond = {c.material.k_n, c.material.k_T, c.material.R_n, c.material.R_T, 0.0};
+  o.bond = {c.material.k_n,
+            c.material.k_T,
+            c.material.R_n,
+            c.material.R_T,
+            0.0,
+            c.material.bond_shear_friction};
   o.friction = c.material.friction;
   o.rolling_friction = c.material.rolling_friction;
   return o;

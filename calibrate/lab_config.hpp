@@ -22,6 +22,8 @@ struct MaterialConfig {
   /// Rolling friction of sphere-sphere contacts after debonding [-]; 0: off (the seed
   /// paper's model). The model option that lets sigma_c / sigma_t exceed ~5.
   double rolling_friction = 0.0;
+  /// Bond shear strength grows by this times the compressive normal force [-]; 0: off.
+  double bond_shear_friction = 0.0;
 };
 
 enum class PackingKind { kRandom, kSimpleCubic, kFile };

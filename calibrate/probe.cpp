@@ -9,25 +9,26 @@
 
 namespace rockdem::calibrate {
 
-std::string probe_key(const CalibrationSetup& s, const DimensionlessMicro& p, std::uint64_t seed,
+std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
                       ProbeKind kind) {
-  char key[512];
-  std::snprintf(key, sizeof key,
-                "%s s=%.17g q=%.17g mu=%.17g seed=%llu res=%.17g rr=%.17g gap=%.17g "
-                "damp=%.17g safety=%.17g rate=%.17g approach=%.17g stop=%.17g strain=%.17g r=%.17g "
-                "rho=%.17g",
-                kind == ProbeKind::kElastic ? "elastic" : "strength", p.stiffness_ratio,
-                p.strength_ratio, p.friction, static_cast<unsigned long long>(seed), s.resolution,
-                s.radius_ratio, s.bond_gap, s.local_damping, s.time_step_safety,
-                s.dimensionless_rate, s.approach_factor, s.stop_fraction,
-                kind == ProbeKind::kElastic ? s.elastic_stretches : 0.0, s.radius, s.density);
+  const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
+  char key[640];
+  std::snprintf(
+      key, sizeof key,
+      "%s s=%.17g q=%.17g mu=%.17g seed=%llu res=%.17g rr=%.17g gap=%.17g "
+      "damp=%.17g safety=%.17g rate=%.17g approach=%.17g stop=%.17g strain=%.17g r=%.17g "
+      "rho=%.17g k_n=%.17g R_n=%.17g",
+      kind == ProbeKind::kElastic ? "elastic" : "strength", p.stiffness_ratio, p.strength_ratio,
+      p.friction, static_cast<unsigned long long>(seed), s.resolution, s.radius_ratio, s.bond_gap,
+      s.local_damping, s.time_step_safety, s.dimensionless_rate, s.approach_factor, s.stop_fraction,
+      kind == ProbeKind::kElastic ? s.elastic_stretches : 0.0, s.radius, s.density, m.k_n, m.R_n);
   return key;
 }
 
-ProbeResult run_probe(const CalibrationSetup& s, const DimensionlessMicro& p, std::uint64_t seed,
-                      ProbeKind kind, double E_target, double sigma_t_target, Journal& journal) {
+ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
+                      ProbeKind kind, Journal& journal) {
   if (kind == ProbeKind::kVerify) throw std::logic_error("run_probe: verification is not a probe");
-  const std::string key = probe_key(s, p, seed, kind);
+  const std::string key = probe_key(s, m, seed, kind);
   ProbeResult out;
   if (const auto v = journal.find(key); v && v->size() == 6) {
     out.response = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
@@ -36,7 +37,6 @@ ProbeResult run_probe(const CalibrationSetup& s, const DimensionlessMicro& p, st
     out.from_journal = true;
     return out;
   }
-  const MicroParameters m = probe_micro(s, p, E_target, sigma_t_target);
   const LabResult ucs = run_ucs(lab_config_for(s, m, seed, LabTest::kUcs, kind));
   out.seconds = ucs.wall_seconds + ucs.setup_seconds;
   out.steps = static_cast<double>(ucs.steps);
@@ -63,11 +63,7 @@ namespace rockdem::calibrate {
 VerificationResult run_verification(const CalibrationSetup& s, const MicroParameters& m,
                                     std::uint64_t seed, Journal& journal,
                                     const std::string& output_stem) {
-  const DimensionlessMicro point{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
-  char micro[160];
-  std::snprintf(micro, sizeof micro, " k_n=%.17g R_n=%.17g", m.k_n, m.R_n);
-  const std::string key =
-      "verify" + probe_key(s, point, seed, ProbeKind::kStrength).substr(8) + micro;
+  const std::string key = "verify" + probe_key(s, m, seed, ProbeKind::kStrength).substr(8);
   VerificationResult out;
   if (const auto v = journal.find(key); v && v->size() == 5) {
     out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], (*v)[4], true};

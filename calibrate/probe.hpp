@@ -18,13 +18,14 @@ struct ProbeResult {
 };
 
 /// Everything a probe's result depends on, as text: the journal key.
-std::string probe_key(const CalibrationSetup& setup, const DimensionlessMicro& point,
+std::string probe_key(const CalibrationSetup& setup, const MicroParameters& micro,
                       std::uint64_t seed, ProbeKind kind);
 
-/// Runs (or reads back) the probe; k_n and R_n are probe_micro's reference values.
-ProbeResult run_probe(const CalibrationSetup& setup, const DimensionlessMicro& point,
-                      std::uint64_t seed, ProbeKind kind, double E_target, double sigma_t_target,
-                      Journal& journal);
+/// Runs (or reads back) the probe with these micro-parameters. The response is reported in
+/// dimensionless form; it depends on k_n and R_n only through the breaking stretch
+/// R_n / (k_n r), which the driver sets to its best estimate of the final one.
+ProbeResult run_probe(const CalibrationSetup& setup, const MicroParameters& micro,
+                      std::uint64_t seed, ProbeKind kind, Journal& journal);
 
 }  // namespace rockdem::calibrate
 

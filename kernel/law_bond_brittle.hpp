@@ -2,6 +2,7 @@
 // Elastic perfectly brittle cohesive bond (seed paper, eqs. 11-15): linear springs k_n, k_T
 // until the tensile normal force exceeds R_n or the tangential force exceeds R_T, then the
 // bond is gone for good and the pair falls back to frictional contact.
+#include <algorithm>
 #include <cmath>
 
 #include "kernel/pair_kinematics.hpp"
@@ -14,6 +15,9 @@ struct BondBrittleParams {
   double R_n;                  ///< tensile strength of the bond [N]
   double R_T;                  ///< shear strength of the bond [N]
   double viscous_ratio = 0.0;  ///< normal viscous damping as a fraction of critical [-]
+  /// Opt-in Mohr-Coulomb shear strength: R_T + shear_friction x compressive normal force
+  /// (as Yade's JCFpm bonds); 0, the seed paper's constant R_T [-].
+  double shear_friction = 0.0;
 };
 
 enum class BondFailure : unsigned char { kNone = 0, kTensile = 1, kShear = 2 };
@@ -43,7 +47,7 @@ inline BondResult bond_brittle_force(const BondBrittleParams& p, const PairKinem
   r.force_on_i = normal_total * k.normal + shear_force;
   if (r.normal_force > p.R_n)
     r.failure = BondFailure::kTensile;  // eq. 14
-  else if (r.shear_force > p.R_T)
+  else if (r.shear_force > p.R_T + p.shear_friction * std::max(0.0, -r.normal_force))
     r.failure = BondFailure::kShear;  // eq. 15
   else
     r.failure = BondFailure::kNone;

@@ -133,7 +133,7 @@ void Simulation::rebuild() {
     for (int b : bonded_to_[i]) {
       if (bonds_.i[b] != j && bonds_.j[b] != j) continue;
       if (bond_intact_[b]) bonded = true;
-      reach = std::min(reach, bond_rest_[b]);
+      reach = bond_rest_[b];
     }
     if (bonded) continue;
     while (old < order.size() && key(order[old]) < std::pair(i, j)) ++old;
@@ -225,7 +225,7 @@ void Simulation::break_bonds() {
     bonds_.torque_i[b].setZero();
     bonds_.torque_j[b].setZero();
     // The pair now interacts by frictional contact; it must be on the contact list at once.
-    contacts_.push(i, j, Vec3::Zero(), std::min(p.radius[i] + p.radius[j], bond_rest_[b]));
+    contacts_.push(i, j, Vec3::Zero(), bond_rest_[b]);
     contact_gather_dirty_ = true;
   }
   if (contact_gather_dirty_) contacts_.resize_outputs();

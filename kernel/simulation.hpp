@@ -40,8 +40,11 @@ struct PairArrays {
   std::vector<Vec3> torque_i;  ///< torque on i this step [N m]
   std::vector<Vec3> torque_j;  ///< torque on j this step [N m]
   /// Contacts only: the centre distance below which the pair pushes apart [m]. r_i + r_j,
-  /// except for a broken bond made between overlapping spheres: its rest length, so that the
-  /// bond's compressive force carries on without a jump when it breaks (no energy injected).
+  /// except for a broken bond: its rest length, so that the bond's compressive force carries
+  /// on without a jump when it breaks (no energy injected), and so that a bond made across a
+  /// small gap (the cement filling it) still bears compression once broken. Either way the
+  /// response does not depend on the absolute size of the breaking displacement, which keeps
+  /// Huang's scaling exact (docs/scaling.md).
   std::vector<double> reach;
   std::vector<Vec3> rolling;  ///< contacts only: rolling moment on i [N m]
   std::size_t size() const { return i.size(); }

@@ -56,3 +56,38 @@ TEST(ResponseCurve, FewPointsMoveOnlyTheScale) {
   EXPECT_NEAR(modulus(0.5), 0.4, 1e-9);
   EXPECT_NEAR(modulus(0.5) / modulus.coefficients()[0], shape_at_half, 1e-12);
 }
+
+// Round trip: pick micro-parameters, simulate their macro properties, calibrate from those,
+// and recover them. Small specimens (10 particles across) and one packing, at a 5x faster
+// dimensionless rate than the default, so it runs in about a minute; fitting and checking on
+// the same packing tests the search itself, free of packing-to-packing scatter.
+TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
+  CalibrationOptions options;
+  CalibrationSetup& s = options.setup;
+  s.radius = 1e-3;
+  s.resolution = 10;
+  s.density = 2500;
+  s.dimensionless_rate = 1e-2;
+  options.fit_seeds = {7};
+  options.verify_seeds = {7};
+  const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
+  Journal journal("");
+  const Achieved truth = verify(s, picked, {7}, journal, nullptr, nullptr, {});
+  CalibrationTarget target;
+  target.rock = "round-trip";
+  target.E = truth.E.mean;
+  target.nu = truth.nu.mean;
+  target.sigma_c = truth.sigma_c.mean;
+  target.sigma_t = truth.sigma_t.mean;
+  target.density = s.density;
+  target.friction = picked.friction;
+  const CalibrationOutcome out = calibrate(target, options, journal);
+  EXPECT_EQ(out.status, CalibrationStatus::kCalibrated);
+  EXPECT_NEAR(out.error_E, 0.0, target.tolerance.E);
+  EXPECT_NEAR(out.error_nu, 0.0, target.tolerance.nu);
+  EXPECT_NEAR(out.error_sigma_c, 0.0, target.tolerance.sigma_c);
+  EXPECT_NEAR(out.error_sigma_t, 0.0, target.tolerance.sigma_t);
+  EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
+  EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
+  EXPECT_LE(out.strength_runs, 20);
+}
