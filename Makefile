@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= 2
 
-.PHONY: deps configure build build-app run test bench format clean
+.PHONY: deps configure build build-app run case-paper test bench format clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -16,9 +16,13 @@ build: configure
 build-app: configure
 	cmake --build $(BUILD) -j $(JOBS) --target rockdem
 
-# Main job: the built-in default case, the paper's sandstone through UCS and Brazilian.
+# Main job: calibrate the paper's sandstone (the built-in default case) and show the table.
 run: build-app
-	bash cases/sandstone/run.sh $(BUILD)/rockdem results/sandstone
+	bash cases/sandstone/calibrate.sh $(BUILD)/rockdem results/sandstone $(JOBS)
+
+# The sandstone with the paper's own micro-parameters through UCS and Brazilian.
+case-paper: build-app
+	bash cases/sandstone/run.sh $(BUILD)/rockdem results/sandstone-paper
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -442,9 +442,11 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
                     "; a wider packing radius ratio or a different friction changes that range";
   else
     o_.suggestion =
-        "bonded spheres without moment resistance fail in local tension under compression, "
-        "which caps sigma_c/sigma_t near 4-5; a contact model with rolling resistance "
-        "(moment transfer between spheres) raises sigma_c without changing sigma_t";
+        "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t "
+        "near 4-5 in this model; none of its opt-in options lifts that cap (measured in "
+        "docs/calibration.md: material.rolling_friction, material.bond_shear_friction, a wider "
+        "specimen.bond_gap all stay below 5). Grain interlocking is what is missing: clumped "
+        "or non-spherical particles or flat-joint contacts, not implemented in this version";
 }
 
 void Driver::finish_verification() {
@@ -556,7 +558,10 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
 
 CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,
                              Journal& journal) {
-  return Driver(target, options, journal).run();
+  CalibrationOptions filled = options;
+  if (!(filled.setup.elastic_strain > 0.0))
+    filled.setup.elastic_strain = 0.4 * target.sigma_c / target.E;
+  return Driver(target, filled, journal).run();
 }
 
 }  // namespace rockdem::calibrate

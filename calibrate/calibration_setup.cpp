@@ -1,6 +1,7 @@
 #include "calibrate/calibration_setup.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace rockdem::calibrate {
 
@@ -36,7 +37,8 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   loading["strain_rate"] = s.strain_rate(m.k_n, m.R_n, length);
   loading["approach_factor"] = s.approach_factor;
   if (elastic) {
-    loading["max_strain"] = s.elastic_stretches * m.R_n / (m.k_n * s.radius);
+    if (!(s.elastic_strain > 0.0)) throw std::invalid_argument("elastic_strain not set");
+    loading["max_strain"] = s.elastic_strain;
     // The peak of an unbreakable specimen is the last sample: fit past the ramp.
     loading["fit_low"] = 0.3;
     loading["fit_high"] = 0.9;

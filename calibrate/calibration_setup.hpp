@@ -29,8 +29,9 @@ struct CalibrationSetup {
   /// Strength runs stop once below this fraction of the peak (as the lab tests' default: a
   /// higher one stops small Brazilian discs at a local drop before the true peak) [-].
   double stop_fraction = 0.7;
-  /// Platen strain of the elastic-only runs, in bond breaking stretches R_n / (k_n r) [-].
-  double elastic_stretches = 4.0;
+  /// Platen strain of the elastic-only runs [-]; 0: 40 % of the target's sigma_c / E, the
+  /// strain range that the E window (10-50 % of the peak) of the full test spans.
+  double elastic_strain = 0.0;
 
   double diameter() const { return 2.0 * radius * resolution; }  ///< UCS and Brazilian [m]
   double ucs_height() const { return 2.0 * diameter(); }

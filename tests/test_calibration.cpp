@@ -71,7 +71,8 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   options.fit_seeds = {7};
   options.verify_seeds = {7};
   const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
-  Journal journal("");
+  const auto dir = ts::scratch("round-trip");
+  Journal journal((dir / "params.yaml.journal").string());
   const Achieved truth = verify(s, picked, {7}, journal, nullptr, nullptr, {});
   CalibrationTarget target;
   target.rock = "round-trip";
@@ -90,4 +91,43 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
   EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
   EXPECT_LE(out.strength_runs, 20);
+  EXPECT_GT(out.laboratory_tests, 0);
+
+  // Interrupted and started again with the same journal: nothing is simulated twice and the
+  // result is the same to the last bit.
+  Journal reopened((dir / "params.yaml.journal").string());
+  const CalibrationOutcome again = calibrate(target, options, reopened);
+  EXPECT_EQ(again.laboratory_tests, 0);
+  EXPECT_EQ(again.micro.k_n, out.micro.k_n);
+  EXPECT_EQ(again.micro.R_n, out.micro.R_n);
+  EXPECT_EQ(again.micro.R_T, out.micro.R_T);
+  EXPECT_EQ(again.verified.sigma_t.mean, out.verified.sigma_t.mean);
+}
+
+TEST(Calibration, BadTargetsExitWithCode2AndWriteNothing) {
+  const auto dir = ts::scratch("calibrate-bad");
+  const struct {
+    const char* target;
+    const char* fragment;
+  } cases[] = {
+      {"rock: x\ntarget: {E: 10 GPa, nu: 0.6, sigma_c: 100 MPa, sigma_t: 10 MPa}\n"
+       "density: 2500 kg/m^3\n",
+       "target.nu"},
+      {"rock: x\ntarget: {E: 10 GPa, nu: 0.2, sigma_t: 10 MPa}\ndensity: 2500 kg/m^3\n",
+       "target.sigma_c"},
+      {"rock: x\ntarget: {E: -10 GPa, nu: 0.2, sigma_c: 100 MPa, sigma_t: 10 MPa}\n"
+       "density: 2500 kg/m^3\n",
+       "target.E"},
+      {"rock: x\ntarget: {E: 10 GPa, nu: 0.2, sigma_c: 100 MPa, sigma_t: 10 MPa}\n"
+       "density: 2500 kg/m^3\nresolutoin: 12\n",
+       "resolution"},
+  };
+  for (const auto& c : cases) {
+    ts::write_text(dir / "t.yaml", c.target);
+    const auto r = ts::run_rockdem("calibrate " + (dir / "t.yaml").string() + " -o " +
+                                   (dir / "out" / "p.yaml").string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.target;
+  }
 }

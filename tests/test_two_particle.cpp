@@ -184,3 +184,71 @@ TEST(TwoParticle, OscillationPeriodAndEnergy) {
   // Central difference conserves a shadow energy: an O((omega dt)^2) wobble, no drift.
   EXPECT_LT(o.max_energy_error, 5e-3);
 }
+
+namespace {
+
+// Particle 1 orbits particle 0 at its current distance until the bond breaks; returns the
+// last tangential and normal (compression positive) forces on 0 before the break.
+std::pair<double, double> orbit_until_break(Simulation& s) {
+  auto& p = s.particles();
+  const double d = (p.position[1] - p.position[0]).norm(), rate = 2.0;
+  double angle = 0.0, tangential = 0.0, normal = 0.0;
+  while (s.breaks().empty()) {
+    p.velocity[1] = d * rate * Vec3(-std::sin(angle), std::cos(angle), 0);
+    s.step();
+    if (!s.breaks().empty()) break;
+    const Vec3 n = (p.position[1] - p.position[0]).normalized();
+    const Vec3 f = p.force[0];
+    normal = -f.dot(n);
+    tangential = (f + normal * n).norm();
+    angle += rate * s.time_step();
+    p.position[1] = d * Vec3(std::cos(angle), std::sin(angle), 0);
+    if (s.steps() > 1000000) break;
+  }
+  return {tangential, normal};
+}
+
+}  // namespace
+
+// A bond made between overlapping spheres (rest length below r_i + r_j), compressed and then
+// sheared to failure: once broken, the pair pushes from the bond's rest length, so the normal
+// force carries on without a jump (a jump to k_n (r_i + r_j - d) would inject energy).
+TEST(TwoParticle, BrokenOverlappingBondKeepsItsNormalForce) {
+  const double overlap = 2e-5, squeeze = 5e-6;
+  Simulation s = held_pair(true, overlap);
+  s.particles().position[1].x() -= squeeze;
+  const auto [tangential, normal] = orbit_until_break(s);
+  ASSERT_EQ(s.breaks().size(), 1u);
+  EXPECT_EQ(s.breaks()[0].type, BondFailure::kShear);
+  EXPECT_NEAR(normal, kKn * squeeze, 1e-6 * kKn * squeeze);  // the bond pushed
+  s.step();  // now a frictional contact, same distance
+  const auto& p = s.particles();
+  const Vec3 n = (p.position[1] - p.position[0]).normalized();
+  const double after = -p.force[0].dot(n);
+  EXPECT_NEAR(after, kKn * squeeze, 1e-6 * kKn * squeeze);
+  EXPECT_LT(after, 0.5 * kKn * (overlap + squeeze));  // not the k_n (r_i + r_j - d) of a jump
+}
+
+// The opt-in Mohr-Coulomb bond: under a compressive normal force F_c the shear strength is
+// R_T + mu_b F_c.
+TEST(TwoParticle, MohrCoulombBondShearStrengthGrowsWithCompression) {
+  for (double mu_b : {0.0, 0.8}) {
+    Particles p;
+    p.add(Vec3::Zero(), kRadius, kDensity);
+    p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
+    p.fixed = {1, 1};
+    SimulationOptions o = options();
+    o.bond.shear_friction = mu_b;
+    Simulation s(std::move(p), o);
+    s.add_bond(0, 1);
+    const double squeeze = 2e-5;  // F_c = k_n squeeze = 20 N
+    s.particles().position[1].x() -= squeeze;
+    const auto [tangential, normal] = orbit_until_break(s);
+    ASSERT_EQ(s.breaks().size(), 1u);
+    EXPECT_EQ(s.breaks()[0].type, BondFailure::kShear);
+    EXPECT_NEAR(normal, kKn * squeeze, 1e-6 * kKn * squeeze);
+    const double expected = kRt + mu_b * kKn * squeeze;
+    EXPECT_LE(tangential, expected);
+    EXPECT_NEAR(tangential, expected, 0.005 * expected) << "mu_b " << mu_b;
+  }
+}
