@@ -90,7 +90,8 @@ add_executable(rockdem_tests
   tests/test_scaling.cpp
   tests/test_target.cpp
   tests/test_rolling.cpp
-  tests/test_calibration.cpp)
+  tests/test_calibration.cpp
+  tests/test_shipped_params.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

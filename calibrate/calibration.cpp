@@ -293,9 +293,10 @@ std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind,
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   for (const auto& r : runs) {
-    o_.laboratory_tests += r.dem_runs;
+    o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : 2;
+    o_.simulated_tests += r.dem_runs;
     o_.journaled += r.from_journal ? 1 : 0;
-    o_.dem_seconds += r.from_journal ? 0.0 : r.seconds;
+    o_.dem_seconds += r.seconds;
     (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
     if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r});
   }
@@ -452,10 +453,13 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
 void Driver::finish_verification() {
   int runs = 0;
   double seconds = 0.0;
+  const std::size_t reused_before = journal_.reused();
   o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
                        opt_.progress, opt_.output_dir);
   o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
-  o_.laboratory_tests += runs;
+  o_.laboratory_tests += 2 * o_.verify_runs;
+  o_.simulated_tests += runs;
+  o_.journaled += static_cast<int>(journal_.reused() - reused_before);
   o_.dem_seconds += seconds;
   o_.error_E = o_.verified.E.mean / g_.E - 1.0;
   o_.error_nu = o_.verified.nu.mean - g_.nu;
@@ -551,7 +555,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
     c.push_back(r.sigma_c);
     t.push_back(r.sigma_t);
     if (runs && !r.from_journal) *runs += 2;
-    if (seconds && !r.from_journal) *seconds += r.seconds;
+    if (seconds) *seconds += r.seconds;
   }
   return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};
 }

@@ -84,9 +84,10 @@ struct CalibrationOutcome {
   double poisson_offset = 0;     ///< nu of full tests minus the elastic curve [-]
   double modulus_factor = 1;     ///< E of full tests over the elastic curve [-]
   int elastic_runs = 0, strength_runs = 0, verify_runs = 0;  ///< UCS+Brazilian pairs count 1
-  int laboratory_tests = 0;                                  ///< every DEM test simulated
-  int journaled = 0;                                         ///< probes read back
-  double dem_seconds = 0;                                    ///< summed DEM wall time [s]
+  int laboratory_tests = 0;  ///< DEM tests the calibration used (journaled ones included)
+  int simulated_tests = 0;   ///< of those, simulated in this invocation
+  int journaled = 0;         ///< probes and verification runs read back from the journal
+  double dem_seconds = 0;    ///< summed single-thread DEM time of all those tests [s]
 };
 
 /// Runs the calibration. `journal` holds and receives the finished runs.

@@ -124,11 +124,11 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
     md << "\nModel option: " << o.suggestion << ".\n\n";
   }
   md << line(
-      "Cost: %d elastic probes, %d strength probes, %d verification runs (UCS + Brazilian "
-      "each; %d laboratory tests simulated in this invocation, %d probes read back from "
-      "the journal), %.0f s of DEM.\n\n",
-      o.elastic_runs, o.strength_runs, o.verify_runs, o.laboratory_tests, o.journaled,
-      o.dem_seconds);
+      "Cost: %d elastic probes, %d strength probes and %d verification runs (UCS + "
+      "Brazilian each): %d laboratory tests, %.0f s of single-thread DEM time (%d of them "
+      "simulated by the last invocation, %d runs read back from its journal).\n\n",
+      o.elastic_runs, o.strength_runs, o.verify_runs, o.laboratory_tests, o.dem_seconds,
+      o.simulated_tests, o.journaled);
   md << "## Dimensionless response: DEM probes and fitted curves\n\n";
   md << "Elastic probes (small strain, unbreakable bonds) give ν and E·r/k_n against k_T/k_n; "
         "the full tests' values are offset from them by "

@@ -54,13 +54,16 @@ void Journal::record(const std::string& key, const std::vector<double>& values) 
   const std::lock_guard lock(mutex_);
   entries_[key] = values;
   if (path_.empty()) return;
-  std::string line = key + "\t";
+  std::string line = key;
+  line += '\t';
   char buffer[32];
   for (std::size_t i = 0; i < values.size(); ++i) {
     std::snprintf(buffer, sizeof buffer, "%s%.17g", i ? " " : "", values[i]);
     line += buffer;
   }
-  line += "\t" + std::to_string(values.size()) + ";\n";
+  line += '\t';
+  line += std::to_string(values.size());
+  line += ";\n";
   const auto parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   // A torn line from an earlier kill has no newline: start on a fresh line so it stays torn.
@@ -70,11 +73,11 @@ void Journal::record(const std::string& key, const std::vector<double>& values) 
     in.seekg(-1, std::ios::end);
     return in.get() != '\n';
   }();
-  if (needs_newline) line.insert(0, "\n");
   const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (fd < 0)
     throw std::runtime_error("cannot open journal " + path_ + ": " + std::strerror(errno));
-  const ssize_t written = ::write(fd, line.data(), line.size());
+  const bool separated = !needs_newline || ::write(fd, "\n", 1) == 1;
+  const ssize_t written = separated ? ::write(fd, line.data(), line.size()) : -1;
   const int synced = ::fsync(fd);
   ::close(fd);
   if (written != static_cast<ssize_t>(line.size()) || synced != 0)

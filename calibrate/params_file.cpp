@@ -13,7 +13,7 @@ namespace {
 
 std::string with_unit(double value, const char* unit) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g %s", value, unit);
+  std::snprintf(buffer, sizeof buffer, "%.17g %s", value, unit);
   return buffer;
 }
 
@@ -33,7 +33,10 @@ void emit_statistic(YAML::Emitter& y, const char* key, const Statistic& s, doubl
     y << YAML::Key << "mean" << YAML::Value << with_unit(s.mean / scale, unit) << YAML::Key << "std"
       << YAML::Value << with_unit(s.std / scale, unit);
   }
-  y << YAML::Key << "n" << YAML::Value << s.n << YAML::EndMap;
+  y << YAML::Key << "n" << YAML::Value << s.n;
+  y << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double v : s.values) y << v / scale;
+  y << YAML::EndSeq << YAML::EndMap;
 }
 
 void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
@@ -75,7 +78,7 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
                   const CalibrationOutcome& c, const ParamsProvenance& p) {
   const CalibrationSetup& s = o.setup;
   YAML::Emitter y;
-  y.SetDoublePrecision(10);
+  y.SetDoublePrecision(17);
   y << YAML::Comment("rockdem calibrate: micro-parameters fitted to " + g.source);
   y << YAML::BeginMap;
   y << YAML::Key << "rock" << YAML::Value << g.rock;
@@ -89,7 +92,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "density" << YAML::Value << with_unit(s.density, "kg/m^3");
   y << YAML::EndMap << YAML::Comment("usable as the material: of a ucs, brazilian or cut config");
   y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "radius" << YAML::Value << with_unit(s.radius * 1e3, "mm");
+  // Exact to the last bit (metres, 17 digits): packings are chaotic in their inputs, and
+  // `rockdem verify` must rebuild the very same ones.
+  y << YAML::Key << "radius" << YAML::Value << with_unit(s.radius, "m");
   y << YAML::Key << "radius_ratio" << YAML::Value << s.radius_ratio;
   y << YAML::Key << "resolution" << YAML::Value << s.resolution
     << YAML::Comment("particles across the specimen diameter, D/(2r)");
@@ -154,11 +159,15 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "verification_runs" << YAML::Value << c.verify_runs
     << YAML::Comment("full UCS + Brazilian");
   y << YAML::Key << "full_runs" << YAML::Value << c.strength_runs + c.verify_runs;
-  y << YAML::Key << "laboratory_tests_simulated" << YAML::Value << c.laboratory_tests
-    << YAML::Comment("this invocation; journaled runs are not repeated");
-  y << YAML::Key << "journaled_probes_reused" << YAML::Value << c.journaled;
-  y << YAML::Key << "dem_seconds" << YAML::Value << c.dem_seconds;
-  y << YAML::Key << "wall_seconds" << YAML::Value << p.wall_seconds;
+  y << YAML::Key << "laboratory_tests" << YAML::Value << c.laboratory_tests
+    << YAML::Comment("UCS and Brazilian tests used, journaled ones included");
+  y << YAML::Key << "simulated_now" << YAML::Value << c.simulated_tests
+    << YAML::Comment("of those, simulated by this invocation");
+  y << YAML::Key << "read_from_journal" << YAML::Value << c.journaled;
+  y << YAML::Key << "dem_seconds" << YAML::Value << c.dem_seconds
+    << YAML::Comment("single-thread DEM time of all those tests");
+  y << YAML::Key << "wall_seconds" << YAML::Value << p.wall_seconds
+    << YAML::Comment("this invocation");
   y << YAML::Key << "threads" << YAML::Value << p.threads;
   y << YAML::EndMap;
   y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;

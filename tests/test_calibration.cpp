@@ -91,13 +91,15 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
   EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
   EXPECT_LE(out.strength_runs, 20);
-  EXPECT_GT(out.laboratory_tests, 0);
+  EXPECT_GT(out.simulated_tests, 0);
+  EXPECT_EQ(out.simulated_tests, out.laboratory_tests);
 
   // Interrupted and started again with the same journal: nothing is simulated twice and the
   // result is the same to the last bit.
   Journal reopened((dir / "params.yaml.journal").string());
   const CalibrationOutcome again = calibrate(target, options, reopened);
-  EXPECT_EQ(again.laboratory_tests, 0);
+  EXPECT_EQ(again.simulated_tests, 0);
+  EXPECT_EQ(again.laboratory_tests, out.laboratory_tests);
   EXPECT_EQ(again.micro.k_n, out.micro.k_n);
   EXPECT_EQ(again.micro.R_n, out.micro.R_n);
   EXPECT_EQ(again.micro.R_T, out.micro.R_T);

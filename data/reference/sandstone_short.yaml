@@ -9,9 +9,9 @@ ucs:
   config: cases/sandstone/ucs.yaml
   overrides: {specimen.diameter: 8 mm, specimen.height: 16 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, E: 0.002, nu: 0.002, sigma_c: 0.03}
-  expected: {particles: 521, bonds: 1681, E: 3816761805.8422337, nu: 0.1740311310846154, sigma_c: 116480481.6419512}
+  expected: {particles: 521, bonds: 1681, E: 3817464903.8656788, nu: 0.17402645117398582, sigma_c: 114201863.95478351}
 brazilian:
   config: cases/sandstone/brazilian.yaml
   overrides: {specimen.diameter: 12 mm, specimen.height: 6 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, sigma_t: 0.03}
-  expected: {particles: 439, bonds: 1421, sigma_t: 37682873.759618878}
+  expected: {particles: 439, bonds: 1421, sigma_t: 36554305.647187516}

@@ -1,0 +1,49 @@
+// "Checking fitted macro properties in CI": every parameter file shipped in data/params is
+// verified again with the current code. The CI variant is faithful but smaller: the same
+// specimens, resolution, rate and micro-parameters, on the first of the file's verification
+// packings only (the full check, `rockdem verify FILE`, runs all of them); the properties that
+// packing gives must match the per-packing values stored in the file, which `rockdem
+// calibrate` measured, within 0.5 % (ν: 0.002).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "calibrate/params_file.hpp"
+#include "test_helpers.hpp"
+
+namespace fs = std::filesystem;
+
+TEST(ShippedParams, EveryFileReproducesItsVerification) {
+  const fs::path folder = fs::path(ROCKDEM_SOURCE_DIR) / "data" / "params";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto node = rockdem::io::ConfigNode::load_file(entry.path().string());
+    const auto params = rockdem::calibrate::read_params(node);
+    const auto dir = ts::scratch("shipped-" + entry.path().stem().string());
+    const auto report = dir / "report.yaml";
+    const auto r = ts::run_rockdem("verify " + entry.path().string() + " --seeds 1 -o " +
+                                   report.string() + " --threads 1");
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+    const YAML::Node stored = YAML::LoadFile(entry.path().string())["achieved"];
+    const YAML::Node rerun = YAML::LoadFile(report.string())["achieved"];
+    for (const char* key : {"E", "nu", "sigma_c", "sigma_t"}) {
+      const double expected = stored[key]["values"][0].as<double>();
+      const double got = rerun[key]["values"][0].as<double>();
+      const double tolerance = std::string(key) == "nu" ? 0.002 : 0.005 * std::abs(expected);
+      EXPECT_NEAR(got, expected, tolerance) << entry.path() << " " << key;
+    }
+    // The status the file claims agrees with its own numbers.
+    auto stat = [&](const char* key) {
+      auto v = stored[key]["values"].as<std::vector<double>>();
+      if (std::string(key) != "nu")
+        for (double& x : v) x *= 1e6;  // stored in MPa
+      return rockdem::calibrate::statistic_of(v);
+    };
+    const bool within = rockdem::calibrate::within_tolerance(
+        params.target, {stat("E"), stat("nu"), stat("sigma_c"), stat("sigma_t")});
+    EXPECT_EQ(within, params.status == "calibrated") << entry.path() << " " << params.status;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1) << "no parameter file in " << folder;
+}
