@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "calibrate/lab_ucs.hpp"
+#include "calibrate/probe.hpp"
 #include "calibrate/scaling.hpp"
 #include "test_helpers.hpp"
 
@@ -87,4 +88,27 @@ TEST(Scaling, MicroParametersFromTargetsInvertTheScaling) {
   EXPECT_NEAR(back.compressive, 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(m.k_T, 0.4 * m.k_n);
   EXPECT_DOUBLE_EQ(m.R_T, 2.0 * m.R_n);
+}
+
+// Strengths: with the breaking stretch beta = R_n / (k_n r) and the dimensionless rate held,
+// four times k_n and R_n is the same motion scaled, so sigma r^2 / R_n agrees closely; a
+// quarter of the stretch at the same k_n is a different material (docs/calibration.md).
+TEST(Scaling, StrengthsScaleAtAFixedBreakingStretch) {
+  calibrate::CalibrationSetup setup;
+  setup.radius = 0.5e-3;
+  setup.resolution = 8;
+  setup.density = 2500;
+  setup.dimensionless_rate = 1e-2;
+  calibrate::Journal journal("");
+  auto strengths = [&](double k_n, double R_n) {
+    const calibrate::MicroParameters m{k_n, 0.3 * k_n, R_n, 2.0 * R_n, 0.5};
+    return calibrate::run_probe(setup, m, 3, calibrate::ProbeKind::kStrength, journal).response;
+  };
+  const auto base = strengths(5e7, 50.0);  // beta = 2e-3
+  const auto stiffer = strengths(2e8, 200.0);
+  const auto shorter = strengths(5e7, 12.5);  // beta = 5e-4
+  EXPECT_NEAR(stiffer.compressive, base.compressive, 0.01 * base.compressive);
+  EXPECT_NEAR(stiffer.tensile, base.tensile, 0.01 * base.tensile);
+  EXPECT_NEAR(stiffer.modulus, base.modulus, 1e-3 * base.modulus);
+  EXPECT_LT(shorter.compressive, 0.9 * base.compressive);
 }
