@@ -62,6 +62,33 @@ Residuals residuals(const DimensionlessMacro& d, double k_n, double rho, double 
   return res;
 }
 
+// The strengths depend on the breaking stretch beta = R_n/(k_n r) = rho E* / E, which depends
+// on the strengths: a fixed point, contracting since |d ln sigma / d ln beta| < 1.
+// `strengths_at(beta, d)` fills d's strengths; d->modulus must be set. Returns rho = R_n / r^2.
+template <class StrengthsAt>
+double settle_stretch(const CalibrationTarget& g, double start, DimensionlessMacro* d,
+                      StrengthsAt strengths_at) {
+  double stretch = start, rho = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    strengths_at(stretch, d);
+    rho = strength_scale(d->compressive, d->tensile, g);
+    const double next = rho * d->modulus / g.E;
+    if (std::abs(next / stretch - 1.0) < 1e-12) break;
+    stretch = next;
+  }
+  return rho;
+}
+
+// The surrogate's strengths at q, at the stretch they imply.
+double surrogate_strengths(const Surrogate& model, const CalibrationTarget& g, double q,
+                           DimensionlessMacro* d) {
+  return settle_stretch(g, model.o->stretch_reference, d,
+                        [&](double stretch, DimensionlessMacro* out) {
+                          out->compressive = model.compressive(q, stretch);
+                          out->tensile = model.tensile(q, stretch);
+                        });
+}
+
 // The reduced objective on the surrogate: k_n and R_n eliminated in closed form.
 struct ReducedProblem {
   Surrogate model;
@@ -73,27 +100,9 @@ struct ReducedProblem {
     const double q = std::exp(with_strength ? x[1] : fixed_log_q);
     DimensionlessMacro d{model.modulus(s), model.nu(s), 0, 0};
     double rho = 1.0;
-    if (with_strength) rho = solve_stretch(model, *target, q, &d);
+    if (with_strength) rho = surrogate_strengths(model, *target, q, &d);
     const double r = 1.0;  // k_n in units of E r: the E residual is zero by construction
     return residuals(d, target->E * r / d.modulus, rho, r, *target, with_strength).norm2();
-  }
-
-  // The strengths depend on the breaking stretch beta = R_n/(k_n r) = rho E* / E, which
-  // depends on the strengths: a fixed point, contracting since |d ln sigma / d ln beta| < 1.
-  // Fills d's strengths, returns rho = R_n / r^2.
-  static double solve_stretch(const Surrogate& model, const CalibrationTarget& g, double q,
-                              DimensionlessMacro* d, double* stretch_out = nullptr) {
-    double stretch = model.o->stretch_reference, rho = 0.0;
-    for (int k = 0; k < 40; ++k) {
-      d->compressive = model.compressive(q, stretch);
-      d->tensile = model.tensile(q, stretch);
-      rho = strength_scale(d->compressive, d->tensile, g);
-      const double next = rho * d->modulus / g.E;
-      if (std::abs(next / stretch - 1.0) < 1e-12) break;
-      stretch = next;
-    }
-    if (stretch_out) *stretch_out = stretch;
-    return rho;
   }
 };
 
@@ -165,12 +174,9 @@ Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
   p.point = {std::exp(x[0]), with_strength ? std::exp(x[1]) : o.point.strength_ratio, g.friction};
   const double r = opt.setup.radius;
   p.k_n = g.E * r / model.modulus(p.point.stiffness_ratio);
-  if (!with_strength) {
-    p.rho = o.stretch_reference * p.k_n / r;
-    return p;
-  }
+  if (!with_strength) return p;  // first_guess() sets R_n of elastic probes
   DimensionlessMacro d{model.modulus(p.point.stiffness_ratio), 0, 0, 0};
-  p.rho = ReducedProblem::solve_stretch(model, g, p.point.strength_ratio, &d);
+  p.rho = surrogate_strengths(model, g, p.point.strength_ratio, &d);
   std::vector<double> params{x[0], x[1], std::log(p.k_n), std::log(p.rho)};
   ceres::Problem problem;
   auto* cost = new ceres::DynamicNumericDiffCostFunction<JointResidual, ceres::CENTRAL>(
@@ -248,20 +254,14 @@ class Driver {
   // strengths over to that stretch with the fitted slopes (a fixed point).
   DimensionlessMacro corrected_response(const DimensionlessMacro& measured, double stretch,
                                         double* k_n, double* rho) const {
-    const double r = opt_.setup.radius;
     DimensionlessMacro d = measured;
-    *k_n = g_.E * r / d.modulus;
+    *k_n = g_.E * opt_.setup.radius / d.modulus;
     const double gc = o_.compressive.coefficients()[2], gt = o_.tensile.coefficients()[2];
-    double next = stretch;
-    for (int k = 0; k < 40; ++k) {
+    *rho = settle_stretch(g_, stretch, &d, [&](double next, DimensionlessMacro* out) {
       const double z = std::log(next / stretch);
-      d.compressive = measured.compressive * std::exp(gc * z);
-      d.tensile = measured.tensile * std::exp(gt * z);
-      *rho = strength_scale(d.compressive, d.tensile, g_);
-      const double updated = *rho * r / *k_n;
-      if (std::abs(updated / next - 1.0) < 1e-12) break;
-      next = updated;
-    }
+      out->compressive = measured.compressive * std::exp(gc * z);
+      out->tensile = measured.tensile * std::exp(gt * z);
+    });
     return d;
   }
 };
@@ -483,10 +483,7 @@ CalibrationOutcome Driver::run() {
   o_.fitted = achieved_from(corrected, o_.micro, r);
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
-  const TargetTolerance& t = g_.tolerance;
-  const bool within = std::abs(o_.error_E) <= t.E && std::abs(o_.error_nu) <= t.nu &&
-                      std::abs(o_.error_sigma_c) <= t.sigma_c &&
-                      std::abs(o_.error_sigma_t) <= t.sigma_t;
+  const bool within = within_tolerance(g_, o_.verified);
   o_.status = !accepted && !o_.unmet.empty() ? CalibrationStatus::kUnreachable
               : within                       ? CalibrationStatus::kCalibrated
                                              : CalibrationStatus::kUnverified;
@@ -507,6 +504,13 @@ Statistic statistic_of(const std::vector<double>& values) {
     s.std = std::sqrt(sum / (s.n - 1));
   }
   return s;
+}
+
+bool within_tolerance(const CalibrationTarget& g, const Achieved& a) {
+  return std::abs(a.E.mean / g.E - 1.0) <= g.tolerance.E &&
+         std::abs(a.nu.mean - g.nu) <= g.tolerance.nu &&
+         std::abs(a.sigma_c.mean / g.sigma_c - 1.0) <= g.tolerance.sigma_c &&
+         std::abs(a.sigma_t.mean / g.sigma_t - 1.0) <= g.tolerance.sigma_t;
 }
 
 const char* status_name(CalibrationStatus s) {

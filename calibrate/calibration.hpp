@@ -63,6 +63,9 @@ struct Achieved {
   Statistic E, nu, sigma_c, sigma_t;  ///< [Pa], [-]
 };
 
+/// Whether the means are within the target's tolerance (relative; nu absolute).
+bool within_tolerance(const CalibrationTarget& target, const Achieved& achieved);
+
 struct CalibrationOutcome {
   CalibrationStatus status = CalibrationStatus::kUnverified;
   MicroParameters micro;

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/plot.hpp"
+#include "io/timestamp.hpp"
 
 namespace rockdem::calibrate {
 namespace {
@@ -53,13 +54,6 @@ io::SnapshotFields fields_for(const LabResult& r, const kernel::Particles& p, do
   for (std::size_t i = 0; i < p.size(); ++i)
     f.displacement[i] = p.position[i] - r.initial_position[i];
   return f;
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buffer;
 }
 
 io::PlotSeries line(int x, int y, const char* title, bool right_axis = false) {
@@ -227,8 +221,8 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
   y << YAML::EndMap;
   y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "rockdem"
     << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT
-    << YAML::Key << "date" << YAML::Value << now_utc() << YAML::Key << "command" << YAML::Value
-    << info.command_line << YAML::EndMap;
+    << YAML::Key << "date" << YAML::Value << io::utc_timestamp() << YAML::Key << "command"
+    << YAML::Value << info.command_line << YAML::EndMap;
   y << YAML::EndMap;
   io::write_file_atomically(result_path, std::string(y.c_str()) + "\n");
 }

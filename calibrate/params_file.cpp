@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include "io/atomic_file.hpp"
+#include "io/timestamp.hpp"
 
 namespace rockdem::calibrate {
 namespace {
@@ -14,13 +15,6 @@ namespace {
 std::string with_unit(double value, const char* unit) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.17g %s", value, unit);
-  return buffer;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buffer;
 }
 
@@ -66,13 +60,6 @@ void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64
 }
 
 }  // namespace
-
-bool within_tolerance(const CalibrationTarget& g, const Achieved& a) {
-  return std::abs(a.E.mean / g.E - 1.0) <= g.tolerance.E &&
-         std::abs(a.nu.mean - g.nu) <= g.tolerance.nu &&
-         std::abs(a.sigma_c.mean / g.sigma_c - 1.0) <= g.tolerance.sigma_c &&
-         std::abs(a.sigma_t.mean / g.sigma_t - 1.0) <= g.tolerance.sigma_t;
-}
 
 void write_params(const std::string& path, const CalibrationTarget& g, const CalibrationOptions& o,
                   const CalibrationOutcome& c, const ParamsProvenance& p) {
@@ -125,6 +112,8 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "dimensionless" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "k_T/k_n" << YAML::Value << c.point.stiffness_ratio;
   y << YAML::Key << "R_T/R_n" << YAML::Value << c.point.strength_ratio;
+  y << YAML::Key << "R_n/(k_n r)" << YAML::Value << c.stretch
+    << YAML::Comment("breaking stretch of the result");
   y << YAML::Key << "E r/k_n" << YAML::Value << c.fit_response.modulus;
   y << YAML::Key << "sigma_c r^2/R_n" << YAML::Value << c.fit_response.compressive;
   y << YAML::Key << "sigma_t r^2/R_n" << YAML::Value << c.fit_response.tensile;
@@ -173,7 +162,7 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "rockdem" << YAML::Value << ROCKDEM_VERSION;
   y << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT;
-  y << YAML::Key << "date" << YAML::Value << utc_now();
+  y << YAML::Key << "date" << YAML::Value << io::utc_timestamp();
   y << YAML::Key << "target_file" << YAML::Value << p.target_file;
   y << YAML::Key << "command" << YAML::Value << p.command;
   y << YAML::EndMap;
@@ -249,7 +238,7 @@ std::string verify_report_yaml(const ParamsFile& p, const Achieved& a,
     << a.sigma_t.mean / p.target.sigma_t - 1.0 << YAML::EndMap;
   y << YAML::Key << "provenance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "rockdem" << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value
-    << ROCKDEM_COMMIT << YAML::Key << "date" << YAML::Value << utc_now() << YAML::EndMap;
+    << ROCKDEM_COMMIT << YAML::Key << "date" << YAML::Value << io::utc_timestamp() << YAML::EndMap;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

@@ -38,7 +38,4 @@ ParamsFile read_params(const io::ConfigNode& root);
 std::string verify_report_yaml(const ParamsFile& params, const Achieved& achieved,
                                const std::vector<std::uint64_t>& seeds, bool within);
 
-/// Whether the means are within the target tolerance.
-bool within_tolerance(const CalibrationTarget& target, const Achieved& achieved);
-
 }  // namespace rockdem::calibrate

@@ -4,8 +4,8 @@ status: calibrated
 material:
   k_n: 91346005.825589925 N/m
   k_T: 22689636.774066374 N/m
-  R_n: 195.70292627527462 N
-  R_T: 201.43595429491501 N
+  R_n: 195.70292627527465 N
+  R_T: 201.43595429491504 N
   friction: 0.5
   density: 2600 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
@@ -18,16 +18,17 @@ specimen:
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
   dimensionless_rate: 0.002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.10643339132421567 1/s
-  brazilian_strain_rate: 0.21286678264843134 1/s
+  ucs_strain_rate: 0.10643339132421568 1/s
+  brazilian_strain_rate: 0.21286678264843137 1/s
   approach_factor: 4
 time_step: {safety: 0.80000000000000004}
 dimensionless:
   k_T/k_n: 0.24839221560916938
   R_T/R_n: 1.0292945441785391
+  R_n/(k_n r): 0.0011997638835557817  # breaking stretch of the result
   E r/k_n: 0.38763226418491081
-  sigma_c r^2/R_n: 0.56865275380439506
-  sigma_t r^2/R_n: 0.10742776133961311  # means over the fitting packings
+  sigma_c r^2/R_n: 0.56865275380439495
+  sigma_t r^2/R_n: 0.1074277613396131  # means over the fitting packings
 target: {E: 19828.849071783414 MPa, nu: 0.20653859029999999, sigma_c: 34.521184249573786 MPa, sigma_t: 6.6678352577038353 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
@@ -41,8 +42,8 @@ fitting:
   achieved:
     E: {mean: 19828.84907178341 MPa, std: 604.80189745216433 MPa, n: 3, values: [20266.807684155519, 20080.963732390137, 19138.775798804571]}
     nu: {mean: 0.20660055124948107, std: 0.0024209681628573538, n: 3, values: [0.20850890667757424, 0.2074154754306399, 0.20387727164022906]}
-    sigma_c: {mean: 34.89960568321073 MPa, std: 1.0373557287569328 MPa, n: 3, values: [35.254830417979811, 35.712684210525943, 33.731302421126429]}
-    sigma_t: {mean: 6.5931035857995894 MPa, std: 0.50106474868509321 MPa, n: 3, values: [6.6247160752124321, 6.0769810708603309, 7.0776136113260062]}
+    sigma_c: {mean: 34.899605683210723 MPa, std: 1.0373557287569317 MPa, n: 3, values: [35.254830417979804, 35.712684210525943, 33.731302421126429]}
+    sigma_t: {mean: 6.5931035857995894 MPa, std: 0.50106474868509376 MPa, n: 3, values: [6.6247160752124321, 6.0769810708603291, 7.0776136113260053]}
 verification:
   seeds: [1001, 1002, 1003]
 cost:
@@ -51,14 +52,14 @@ cost:
   verification_runs: 3  # full UCS + Brazilian
   full_runs: 12
   laboratory_tests: 39  # UCS and Brazilian tests used, journaled ones included
-  simulated_now: 0  # of those, simulated by this invocation
-  read_from_journal: 27
-  dem_seconds: 903.75340004600002  # single-thread DEM time of all those tests
-  wall_seconds: 0.0059373940000000004  # this invocation
+  simulated_now: 6  # of those, simulated by this invocation
+  read_from_journal: 24
+  dem_seconds: 926.451650599  # single-thread DEM time of all those tests
+  wall_seconds: 114.998570481  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:14:27Z
+  date: 2026-12-14T03:51:52Z
   target_file: data/targets/roundtrip.yaml
   command: build/rockdem calibrate data/targets/roundtrip.yaml -o data/params/roundtrip.yaml --threads 2

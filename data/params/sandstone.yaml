@@ -25,9 +25,10 @@ time_step: {safety: 0.80000000000000004}
 dimensionless:
   k_T/k_n: 0.18338228362909301
   R_T/R_n: 7.9999999194891585
+  R_n/(k_n r): 0.002182839919183807  # breaking stretch of the result
   E r/k_n: 0.35277193031201676
-  sigma_c r^2/R_n: 0.66959131271750028
-  sigma_t r^2/R_n: 0.12436451099153562  # means over the fitting packings
+  sigma_c r^2/R_n: 0.66959131271750039
+  sigma_t r^2/R_n: 0.12436451099153563  # means over the fitting packings
 target: {E: 18690 MPa, nu: 0.23000000000000001, sigma_c: 127 MPa, sigma_t: 12 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
@@ -41,8 +42,8 @@ fitting:
   achieved:
     E: {mean: 18690.000000000004 MPa, std: 607.80637898447776 MPa, n: 3, values: [19131.27215054887, 18942.003069524962, 17996.724779926171]}
     nu: {mean: 0.23006017786182203, std: 0.0033667395698247522, n: 3, values: [0.23233412055638264, 0.23165392506419391, 0.22619248796488953]}
-    sigma_c: {mean: 77.436725102017135 MPa, std: 2.0335311659768491 MPa, n: 3, values: [77.400862841760087, 79.487950216476534, 75.421362247814784]}
-    sigma_t: {mean: 14.382475201199897 MPa, std: 0.27008226972419902 MPa, n: 3, values: [14.660396624680574, 14.366046910464078, 14.120982068455033]}
+    sigma_c: {mean: 77.436725102017149 MPa, std: 2.0335311659768567 MPa, n: 3, values: [77.400862841760102, 79.487950216476563, 75.421362247814798]}
+    sigma_t: {mean: 14.382475201199897 MPa, std: 0.27008226972419808 MPa, n: 3, values: [14.660396624680574, 14.36604691046408, 14.120982068455035]}
 verification:
   seeds: [1001, 1002, 1003]
 unreachable:
@@ -61,11 +62,11 @@ cost:
   simulated_now: 0  # of those, simulated by this invocation
   read_from_journal: 24
   dem_seconds: 1447.9271739920002  # single-thread DEM time of all those tests
-  wall_seconds: 0.0072537089999999997  # this invocation
+  wall_seconds: 0.0067897060000000004  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:01:00Z
+  date: 2026-12-14T03:49:56Z
   target_file: data/targets/sandstone.yaml
   command: build/rockdem calibrate data/targets/sandstone.yaml -o data/params/sandstone.yaml --threads 2

@@ -13,9 +13,9 @@ broken_bonds: {tensile: 163, shear: 78}
 steps: 50198
 dt: 2.360677817e-07  # s
 dt_critical: 2.950847271e-07  # s
-wall_seconds: 12.86728496
-setup_seconds: 0.004198974
-particle_steps_per_second: 4697058.641
+wall_seconds: 12.00032226
+setup_seconds: 0.004613372
+particle_steps_per_second: 5036397.415
 neighbour_rebuilds: 5
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:05Z
+  date: 2026-12-14T03:50:55Z
   command: ""

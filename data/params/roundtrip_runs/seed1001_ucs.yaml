@@ -14,9 +14,9 @@ broken_bonds: {tensile: 1127, shear: 635}
 steps: 45673
 dt: 2.289118201e-07  # s
 dt_critical: 2.861397751e-07  # s
-wall_seconds: 43.56373799
-setup_seconds: 0.013096253
-particle_steps_per_second: 5061761.322
+wall_seconds: 45.06473021
+setup_seconds: 0.02775
+particle_steps_per_second: 4893166.851
 neighbour_rebuilds: 6
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:05Z
+  date: 2026-12-14T03:50:54Z
   command: ""

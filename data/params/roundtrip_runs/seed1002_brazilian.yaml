@@ -13,9 +13,9 @@ broken_bonds: {tensile: 321, shear: 80}
 steps: 58255
 dt: 2.294676598e-07  # s
 dt_critical: 2.868345747e-07  # s
-wall_seconds: 11.97912036
-setup_seconds: 0.003483772
-particle_steps_per_second: 5855106.041
+wall_seconds: 15.33661906
+setup_seconds: 0.003817378
+particle_steps_per_second: 4573303.915
 neighbour_rebuilds: 2
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:08Z
+  date: 2026-12-14T03:51:12Z
   command: ""

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 1102, shear: 566}
 steps: 57565
 dt: 2.201978802e-07  # s
 dt_critical: 2.752473503e-07  # s
-wall_seconds: 47.90682937
-setup_seconds: 0.011851953
-particle_steps_per_second: 5801340.303
+wall_seconds: 59.728837
+setup_seconds: 0.029439407
+particle_steps_per_second: 4653092.777
 neighbour_rebuilds: 5
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:08Z
+  date: 2026-12-14T03:51:12Z
   command: ""

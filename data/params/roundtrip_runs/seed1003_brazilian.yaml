@@ -13,9 +13,9 @@ broken_bonds: {tensile: 209, shear: 93}
 steps: 47596
 dt: 2.341436496e-07  # s
 dt_critical: 2.926795621e-07  # s
-wall_seconds: 9.335694573
-setup_seconds: 0.003471079
-particle_steps_per_second: 6138331.064
+wall_seconds: 11.74378891
+setup_seconds: 0.007037969
+particle_steps_per_second: 4879650.38
 neighbour_rebuilds: 4
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:55Z
+  date: 2026-12-14T03:51:52Z
   command: ""

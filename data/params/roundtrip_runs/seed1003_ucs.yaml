@@ -14,9 +14,9 @@ broken_bonds: {tensile: 1187, shear: 609}
 steps: 50324
 dt: 2.285593447e-07  # s
 dt_critical: 2.856991809e-07  # s
-wall_seconds: 40.74292478
-setup_seconds: 0.012392343
-particle_steps_per_second: 5963348.81
+wall_seconds: 45.18677773
+setup_seconds: 0.008603669
+particle_steps_per_second: 5376888.644
 neighbour_rebuilds: 9
 stop_reason: post_peak
 escaped_particles: 0  # fragments frozen after leaving the domain
@@ -43,5 +43,5 @@ files:
 provenance:
   rockdem: 0.1.0
   commit: ec41607
-  date: 2026-12-14T03:12:55Z
+  date: 2026-12-14T03:51:52Z
   command: ""
