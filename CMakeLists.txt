@@ -73,7 +73,8 @@ target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_V
                                                     ROCKDEM_COMMIT="${ROCKDEM_COMMIT}")
 target_compile_options(rockdem_calibrate PRIVATE ${ROCKDEM_WARNINGS})
 
-add_executable(rockdem app/main.cpp app/cli.cpp app/calibrate_commands.cpp)
+add_executable(rockdem app/main.cpp app/cli.cpp app/calibrate_commands.cpp app/kernel_bench.cpp
+               app/stability_sweep.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_calibrate)
 target_compile_options(rockdem PRIVATE ${ROCKDEM_WARNINGS})
 
@@ -91,7 +92,9 @@ add_executable(rockdem_tests
   tests/test_target.cpp
   tests/test_rolling.cpp
   tests/test_calibration.cpp
-  tests/test_shipped_params.cpp)
+  tests/test_shipped_params.cpp
+  tests/test_energy.cpp
+  tests/test_skips.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -37,10 +37,26 @@ std::string usage(const std::string& command) {
            "Virtual Brazilian test: sigma_t = 2F/(pi D t) and the force-time curve.\n" +
            common;
   if (command == "bench")
-    return "usage: rockdem bench [CONFIG.yaml] [--set key=value ...] [--threads N]\n"
-           "Runs a UCS to post-peak (default: a 5,000-sphere sandstone cylinder) and reports\n"
-           "particle-steps per second and the whole-test time. Writes nothing.\n" +
+    return "usage: rockdem bench [--sizes N,N,..] [--threads N,N,..] [--steps N] [--shuffled]\n"
+           "                    [--skips] [-o RESULT.yaml]\n"
+           "       rockdem bench CONFIG.yaml [--set key=value ...] [--threads N]\n"
+           "Without a config: times the bonded kernel on elastically loaded sandstone cylinders\n"
+           "(default 5,000, 20,000 and 100,000 spheres on 1 and 2 threads, 2,000 steps each):\n"
+           "particle-steps and bond-steps per second, time per pass, memory per particle, and\n"
+           "the memory bandwidth (STREAM triad); writes results/kernel_bench.yaml.\n"
+           "  --shuffled         also time each size with the spheres in random memory order\n"
+           "  --skips            also time each size rebuilding the neighbour lists every step\n"
+           "With a config: runs that UCS to post-peak and reports the whole-test time.\n" +
            common;
+  if (command == "stability")
+    return "usage: rockdem stability [-o RESULT.csv]\n"
+           "Stability stress test (docs/performance.md): a small bonded cylinder under load with\n"
+           "the time step at 0.1-1.5 x the critical-step estimate, k_T/k_n 0.01-1, radius ratios\n"
+           "1.5 and 5, with and without local damping; fast platen impacts (1-1000 m/s); and\n"
+           "unbonded packings with 1-20 % initial overlaps. Prints and writes (default\n"
+           "results/stability.csv) whether each run stayed stable, its energy-balance error and\n"
+           "the kernel's message if it stopped the run.\n"
+           "  -h, --help         this help\n";
   if (command == "calibrate")
     return "usage: rockdem calibrate TARGET.yaml -o PARAMS.yaml [--threads N]\n"
            "Fits k_n, k_T, R_n, R_T so that virtual UCS and Brazilian tests show the target E, "
@@ -66,7 +82,8 @@ std::string usage(const std::string& command) {
          "commands:\n"
          "  ucs CONFIG.yaml         virtual unconfined compression test\n"
          "  brazilian CONFIG.yaml   virtual Brazilian (indirect tension) test\n"
-         "  bench [CONFIG.yaml]     kernel speed on a 5,000-sphere UCS\n"
+         "  bench [CONFIG.yaml]     kernel speed (sizes, threads, passes, memory, bandwidth)\n"
+         "  stability               where the time-step estimate is safe (stress test)\n"
          "  calibrate TARGET.yaml   fit micro-parameters to a rock's E, nu, sigma_c, sigma_t\n"
          "  verify PARAMS.yaml      check a parameter file on fresh packings\n"
          "Run 'rockdem COMMAND --help' for a command's options. Exit codes: 0 success,\n"
@@ -87,9 +104,9 @@ CommandLine parse_command_line(int argc, char** argv) {
     return c;
   }
   if (c.command != "ucs" && c.command != "brazilian" && c.command != "bench" &&
-      c.command != "calibrate" && c.command != "verify")
+      c.command != "calibrate" && c.command != "verify" && c.command != "stability")
     throw io::InputError("command line: unknown command '" + c.command +
-                         "' (ucs, brazilian, bench, calibrate, verify)");
+                         "' (ucs, brazilian, bench, stability, calibrate, verify)");
   const bool lab = c.command == "ucs" || c.command == "brazilian" || c.command == "bench";
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -112,6 +129,18 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.seeds = static_cast<int>(parse_long("--seeds", value("--seeds"), 1, 1000));
     } else if (a == "--seed" && lab) {
       c.seed = parse_long("--seed", value("--seed"), 0, 1L << 40);
+    } else if (a == "--sizes" && c.command == "bench") {
+      c.bench_sizes = value("--sizes");
+    } else if (a == "--steps" && c.command == "bench") {
+      c.bench_steps = parse_long("--steps", value("--steps"), 1, 100000000);
+    } else if (a == "--shuffled" && c.command == "bench") {
+      c.bench_shuffled = true;
+    } else if (a == "--skips" && c.command == "bench") {
+      c.bench_skips = true;
+    } else if (a == "--threads" && c.command == "bench") {
+      c.bench_threads = value("--threads");
+      if (c.bench_threads.find(',') == std::string::npos)
+        c.threads = static_cast<int>(parse_long("--threads", c.bench_threads, 1, 1024));
     } else if (a == "--threads") {
       c.threads = static_cast<int>(parse_long("--threads", value("--threads"), 1, 1024));
     } else if (!a.empty() && a[0] == '-') {
@@ -122,7 +151,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw io::InputError("command line: unexpected argument '" + a + "'");
     }
   }
-  if (!c.help && c.config.empty() && c.command != "bench")
+  if (!c.help && c.config.empty() && c.command != "bench" && c.command != "stability")
     throw io::InputError("command line: " + c.command + " needs " +
                          (c.command == "calibrate" ? "a TARGET.yaml"
                           : c.command == "verify"  ? "a PARAMS.yaml"

@@ -15,6 +15,11 @@ struct CommandLine {
   std::optional<long> seed;                               ///< --seed N
   int threads = 0;                                        ///< --threads N (0: OpenMP default)
   int seeds = 0;                                          ///< --seeds N (verify; 0: the file's)
+  std::string bench_sizes;      ///< bench --sizes N,N,... (particle counts)
+  std::string bench_threads;    ///< bench --threads N,N,...
+  long bench_steps = 0;         ///< bench --steps N (0: the default)
+  bool bench_shuffled = false;  ///< bench --shuffled: also time a shuffled particle order
+  bool bench_skips = false;     ///< bench --skips: also time without the skipped rebuilds
   bool help = false;
   std::string joined;  ///< the whole command line, for provenance
 };

@@ -7,6 +7,8 @@
 
 #include "app/calibrate_commands.hpp"
 #include "app/cli.hpp"
+#include "app/kernel_bench.hpp"
+#include "app/stability_sweep.hpp"
 #include "calibrate/lab_brazilian.hpp"
 #include "calibrate/lab_report.hpp"
 #include "calibrate/lab_ucs.hpp"
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
     }
     if (cl.command == "calibrate") return app::run_calibrate(cl);
     if (cl.command == "verify") return app::run_verify(cl);
+    if (cl.command == "bench" && cl.config.empty()) return app::run_kernel_bench(cl);
+    if (cl.command == "stability") return app::run_stability_sweep(cl);
     return run(cl);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "rockdem: error: %s\n", e.what());

@@ -446,8 +446,10 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t "
         "near 4-5 in this model; none of its opt-in options lifts that cap (measured in "
         "docs/calibration.md: material.rolling_friction, material.bond_shear_friction, a wider "
-        "specimen.bond_gap all stay below 5). Grain interlocking is what is missing: clumped "
-        "or non-spherical particles or flat-joint contacts, not implemented in this version";
+        "specimen.bond_gap all stay below 5; nor did two experiments: grains of ~30 spheres "
+        "with 10x or unbreakable inner bonds, 5.4, and 40-60 % of the bonds left out, 3.1-4.2). "
+        "What is missing is what the literature adds for this: rigid clumps, polyhedral "
+        "grains or flat-joint contacts, none implemented in this version";
 }
 
 void Driver::finish_verification() {

@@ -30,7 +30,10 @@ struct CalibrationOptions {
   std::vector<std::uint64_t> fit_seeds{1, 2, 3};
   std::vector<std::uint64_t> verify_seeds{1001, 1002, 1003};
   double stiffness_ratio_min = 0.02, stiffness_ratio_max = 1.0;  ///< bounds of s [-]
-  double strength_ratio_min = 0.25, strength_ratio_max = 8.0;    ///< bounds of q [-]
+  /// Bounds of q = R_T/R_n [-]. Below 1 the strengths are steep in q and scatter more from
+  /// packing to packing: a fit there (q = 0.28 in the round trip) met the fitting packings
+  /// and missed fresh ones by 12 % in sigma_t, where q >= 1 met both.
+  double strength_ratio_min = 1.0, strength_ratio_max = 8.0;
   int max_elastic_rounds = 4;   ///< elastic refinements after the initial three s values
   int max_strength_rounds = 4;  ///< strength probes after the initial two q values
   /// A proposal is accepted once its residuals on the fitting packings are within this

@@ -17,14 +17,15 @@ struct CalibrationSetup {
   double density = 0;          ///< [kg/m^3]
   double bond_gap = 0.1;       ///< bonding gap tolerance, x mean pair radius [-]
   double local_damping = 0.7;  ///< Cundall local damping [-]
-  double time_step_safety = 0.8;
+  double time_step_safety = 0.9;
   /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:
   /// the platen speed against the sound speed of the lattice, per bond breaking stretch.
   /// Held fixed, a test with other k_n, R_n or density is the same motion with displacements
   /// scaled by R_n / (k_n r) (exact but for the geometric nonlinearity of strains ~1e-3), so
-  /// the dimensionless responses of probe runs are those of the final parameters. 2e-3 is the
-  /// default sandstone case's 2.5 /s, within 1 % of the half rate.
-  double dimensionless_rate = 2e-3;
+  /// the dimensionless responses of probe runs are those of the final parameters. 4e-3 is
+  /// chosen from the run-time-against-error study (docs/performance.md): 1.5 % from a run at
+  /// an eighth of the rate, inside a single run's scatter, at half the cost of 2e-3.
+  double dimensionless_rate = 4e-3;
   double approach_factor = 4.0;  ///< faster closure until the first bond breaks [-]
   /// Strength runs stop once below this fraction of the peak (as the lab tests' default: a
   /// higher one stops small Brazilian discs at a local drop before the true peak) [-].

@@ -29,7 +29,7 @@ MaterialConfig read_material(const ConfigNode& m) {
 
 SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   s.allow_keys({"packing", "file", "shape", "diameter", "height", "width", "thickness", "radius",
-                "radius_ratio", "seed", "bond_gap", "solid_fraction", "flat_angle"});
+                "radius_ratio", "seed", "bond_gap", "solid_fraction", "flat_angle", "order"});
   SpecimenConfig c;
   const std::string packing = s.text("packing", {"random", "simple_cubic", "file"}, "random");
   c.packing = packing == "random" ? PackingKind::kRandom
@@ -80,6 +80,7 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
   c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
   c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
+  c.spatial_order = s.text("order", {"spatial", "shuffled"}, "spatial") == "spatial";
   return c;
 }
 
@@ -135,7 +136,7 @@ LabConfig read_lab_config(const ConfigNode& root, LabTest test) {
 
   const ConfigNode step = root.section("time_step");
   step.allow_keys({"safety", "estimate", "fixed"});
-  c.kernel.time_step_safety = step.number("safety", Range{0.0, 2.0, true, false}, 0.8);
+  c.kernel.time_step_safety = step.number("safety", Range{0.0, 2.0, true, false}, 0.9);
   c.kernel.estimate = step.text("estimate", {"element", "pair"}, "element") == "pair"
                           ? kernel::TimeStepEstimate::kPair
                           : kernel::TimeStepEstimate::kElement;

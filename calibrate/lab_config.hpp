@@ -37,6 +37,9 @@ struct SpecimenConfig {
   std::uint64_t seed = 1;
   double bond_gap = 0.1;         ///< bond pairs whose gap <= bond_gap x mean pair radius [-]
   double solid_fraction = 0.61;  ///< target 1 - porosity of random packings [-]
+  /// Spheres are stored in cell order so that neighbours sit close in memory; false shuffles
+  /// them (seeded), which only benchmarks use, to measure what the ordering is worth.
+  bool spatial_order = true;
 };
 
 struct LoadingConfig {

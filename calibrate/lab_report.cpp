@@ -188,6 +188,15 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
     << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0);
   y << YAML::Key << "neighbour_rebuilds" << YAML::Value << r.rebuilds;
   y << YAML::Key << "stop_reason" << YAML::Value << r.stop_reason;
+  const auto& e = r.energy;
+  y << YAML::Key << "energy" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "boundary_work" << YAML::Value << e.boundary_work << YAML::Key << "initial" << YAML::Value
+    << e.initial << YAML::Key << "kinetic" << YAML::Value << e.kinetic << YAML::Key << "bonds"
+    << YAML::Value << e.bond_elastic << YAML::Key << "contacts" << YAML::Value << e.contact_elastic
+    << YAML::Key << "damping" << YAML::Value << e.damping << YAML::Key << "friction" << YAML::Value
+    << e.friction << YAML::Key << "broken_bonds" << YAML::Value << e.broken << YAML::Key
+    << "balance_error" << YAML::Value << e.balance_error() << YAML::EndMap
+    << YAML::Comment("J; balance_error: (sum - work) / work");
   y << YAML::Key << "escaped_particles" << YAML::Value << r.escaped
     << YAML::Comment("fragments frozen after leaving the domain");
   y << YAML::Key << "threads" << YAML::Value << info.threads;

@@ -40,6 +40,7 @@ struct LabResult {
   double residual_stress = 0;  ///< mean stress of the packing's overlaps if unbonded [Pa]
   long steps = 0;
   int rebuilds = 0;
+  kernel::EnergyBudget energy;     ///< at the end of the test [J]
   double dt = 0, dt_critical = 0;  ///< [s]
   double wall_seconds = 0;         ///< time stepping only [s]
   double setup_seconds = 0;        ///< packing, bonding [s]

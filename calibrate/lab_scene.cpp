@@ -148,6 +148,7 @@ void run_loading(const LabConfig& c, LabScene& scene,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result->steps = sim.steps();
   result->rebuilds = sim.rebuilds();
+  result->energy = sim.energy();
   result->escaped = sim.escaped_count();
   result->dt = sim.time_step();
   result->dt_critical = sim.critical_time_step();

@@ -197,7 +197,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
       l.number("dimensionless_rate", Range::open(0.0, 1.0), s.dimensionless_rate);
   s.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), s.approach_factor);
   s.time_step_safety =
-      root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.8);
+      root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
   if (!root.has("target")) root.fail("target", "is missing");
   const io::ConfigNode t = root.section("target");
   f.target.rock = f.rock;

@@ -13,15 +13,16 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
                       ProbeKind kind) {
   const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   char key[640];
-  std::snprintf(
-      key, sizeof key,
-      "%s s=%.17g q=%.17g mu=%.17g seed=%llu res=%.17g rr=%.17g gap=%.17g "
-      "damp=%.17g safety=%.17g rate=%.17g approach=%.17g stop=%.17g strain=%.17g r=%.17g "
-      "rho=%.17g k_n=%.17g R_n=%.17g",
-      kind == ProbeKind::kElastic ? "elastic" : "strength", p.stiffness_ratio, p.strength_ratio,
-      p.friction, static_cast<unsigned long long>(seed), s.resolution, s.radius_ratio, s.bond_gap,
-      s.local_damping, s.time_step_safety, s.dimensionless_rate, s.approach_factor, s.stop_fraction,
-      kind == ProbeKind::kElastic ? s.elastic_strain : 0.0, s.radius, s.density, m.k_n, m.R_n);
+  std::snprintf(key, sizeof key,
+                "%s s=%.17g q=%.17g mu=%.17g seed=%llu res=%.17g rr=%.17g gap=%.17g "
+                "damp=%.17g safety=%.17g rate=%.17g approach=%.17g stop=%.17g strain=%.17g r=%.17g "
+                "rho=%.17g k_n=%.17g R_n=%.17g kernel=%d",
+                kind == ProbeKind::kElastic ? "elastic" : "strength", p.stiffness_ratio,
+                p.strength_ratio, p.friction, static_cast<unsigned long long>(seed), s.resolution,
+                s.radius_ratio, s.bond_gap, s.local_damping, s.time_step_safety,
+                s.dimensionless_rate, s.approach_factor, s.stop_fraction,
+                kind == ProbeKind::kElastic ? s.elastic_strain : 0.0, s.radius, s.density, m.k_n,
+                m.R_n, kernel::kResultsRevision);
   return key;
 }
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <random>
 
 #include "io/errors.hpp"
 
@@ -19,6 +20,19 @@ double estimate_particle_count(const SpecimenConfig& c) {
   const double mean_r3 =
       q > 1.0 ? (std::pow(r_max, 4) - std::pow(r_min, 4)) / (4.0 * (r_max - r_min)) : r * r * r;
   return c.solid_fraction * c.container.volume() / (4.0 / 3.0 * std::numbers::pi * mean_r3);
+}
+
+void shuffle(Packing& p, std::uint64_t seed) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  Packing shuffled;
+  for (std::size_t i : order) {
+    shuffled.position.push_back(p.position[i]);
+    shuffled.radius.push_back(p.radius[i]);
+  }
+  p = std::move(shuffled);
 }
 
 void sort_spatially(Packing& p) {
@@ -100,7 +114,10 @@ Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file)
   for (auto& r : unit.radius) r *= c.radius;
   s.packing = std::move(unit);
   s.container = c.container;
-  sort_spatially(s.packing);
+  if (c.spatial_order)
+    sort_spatially(s.packing);
+  else
+    shuffle(s.packing, c.seed);
   return s;
 }
 

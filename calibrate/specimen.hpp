@@ -1,5 +1,6 @@
 #pragma once
 // A specimen: a packing in its container, in physical units, in spatial order.
+#include <cstdint>
 #include <string>
 
 #include "calibrate/lab_config.hpp"
@@ -26,5 +27,7 @@ Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file)
 
 /// Reorders spheres along a cell-ordered curve so neighbours sit close in memory.
 void sort_spatially(Packing& p);
+/// Puts the spheres in a seeded random order (the worst case for caches; benchmarks only).
+void shuffle(Packing& p, std::uint64_t seed);
 
 }  // namespace rockdem::calibrate

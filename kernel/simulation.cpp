@@ -1,6 +1,7 @@
 #include "kernel/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -19,6 +20,7 @@ void PairArrays::push(int a, int b, const Vec3& s, double contact_reach, const V
 }
 
 void PairArrays::resize_outputs() {
+  work.assign(size(), 0.0);
   force.assign(size(), Vec3::Zero());
   torque_i.assign(size(), Vec3::Zero());
   torque_j.assign(size(), Vec3::Zero());
@@ -37,6 +39,7 @@ Simulation::Simulation(Particles particles, const SimulationOptions& options)
     options_.skin = 0.3 * r_min;
   }
   bonded_to_.resize(particles_.size());
+  damping_work_.assign(particles_.size(), 0.0);
 }
 
 double Simulation::time_step() const { return dt_; }
@@ -180,7 +183,8 @@ void Simulation::update_time_step() {
     for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness});
   const double omega = estimate_max_frequency(list, particles_.mass, particles_.inertia,
                                               particles_.radius, options_.estimate);
-  dt_critical_ = kernel::critical_time_step(omega, options_.viscous_damping);
+  dt_critical_ =
+      kernel::critical_time_step(omega, options_.viscous_damping, options_.local_damping);
   if (options_.fixed_time_step > 0.0)
     dt_ = options_.fixed_time_step;
   else if (std::isfinite(dt_critical_))
@@ -219,6 +223,11 @@ void Simulation::break_bonds() {
     const Vec3 point =
         p.position[i] + (p.position[j] - p.position[i]) * p.radius[i] / (p.radius[i] + p.radius[j]);
     breaks_.push_back({time_, point, static_cast<BondFailure>(bond_failure_[b]), i, j});
+    // A compressed bond's normal spring carries on as its contact (same reach and stiffness);
+    // the rest of its energy is released.
+    const double u = (p.position[j] - p.position[i]).norm() - bond_rest_[b];
+    broken_energy_ += bond_brittle_energy(options_.bond, u, bonds_.shear[b]) -
+                      (u < 0.0 ? 0.5 * contact_.k_n * u * u : 0.0);
     bond_intact_[b] = 0;
     --intact_bonds_;
     bonds_.force[b].setZero();
@@ -241,6 +250,7 @@ void Simulation::compute_contact_forces() {
     const Vec3 d = p.position[j] - p.position[i];
     const double reach = contacts_.reach[c];
     if (d.squaredNorm() >= reach * reach) {
+      contacts_.work[c] = 0.0;
       contacts_.shear[c].setZero();
       contacts_.rolling[c].setZero();
       contacts_.force[c].setZero();
@@ -253,6 +263,7 @@ void Simulation::compute_contact_forces() {
                                           p.angular_velocity[j]);
     const double m = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     const auto r = frictional_force(contact_, k, reach - k.distance, contacts_.shear[c], m, dt);
+    contacts_.work[c] = r.slip_work;
     const Vec3 lever = k.normal.cross(r.force_on_i);
     contacts_.force[c] = r.force_on_i;
     contacts_.torque_i[c] = k.arm_i * lever;
@@ -268,6 +279,7 @@ void Simulation::compute_contact_forces() {
       contacts_.torque_j[c] -= contacts_.rolling[c];
     }
   }
+  for (double e : contacts_.work) friction_work_ += e;  // fixed order
 }
 
 void Simulation::gather_forces() {
@@ -299,6 +311,7 @@ void Simulation::compute_wall_forces() {
                                options_.viscous_damping};
     const auto n = static_cast<long>(w.candidates.size());
     std::vector<Vec3> on_sphere(n, Vec3::Zero());
+    std::vector<double> slip(n, 0.0);
 #pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
     for (long c = 0; c < n; ++c) {
       const int a = w.candidates[c];
@@ -313,11 +326,13 @@ void Simulation::compute_wall_forces() {
       k.twist_rate = 0.0;  // the wall's shear spring lives in the wall's frame
       const auto r = frictional_force(law, k, p.radius[a] - s, w.shear[c], p.mass[a], dt);
       on_sphere[c] = r.force_on_i;
+      slip[c] = r.slip_work;
       p.force[a] += r.force_on_i;
       p.torque[a] += s * k.normal.cross(r.force_on_i);
     }
     Vec3 reaction = Vec3::Zero();
     for (const auto& f : on_sphere) reaction -= f;  // fixed order: thread-count independent
+    for (double e : slip) friction_work_ += e;
     w.reaction = reaction;
   }
 }
@@ -341,16 +356,30 @@ void Simulation::integrate() {
       continue;
     }
     Vec3 f = p.force[a], t = p.torque[a];
-    if (alpha > 0.0) {  // Cundall: oppose the sign of each velocity component
+    Vec3 f_damp = Vec3::Zero(), t_damp = Vec3::Zero();
+    if (alpha > 0.0) {
+      // Cundall: oppose each velocity component's sign. The sign is that of the velocity at t,
+      // v(t - dt/2) + a dt/2 (as Yade's NewtonIntegrator); the half-step velocity alone lags,
+      // and near the stability limit, where it flips every step, it feeds energy in.
+      const Vec3 v_now = p.velocity[a] + (0.5 * dt / p.mass[a]) * f;
+      const Vec3 w_now = p.angular_velocity[a] + (0.5 * dt / p.inertia[a]) * t;
       for (int d = 0; d < 3; ++d) {
-        const double v = p.velocity[a][d], w = p.angular_velocity[a][d];
-        f[d] -= alpha * std::abs(f[d]) * ((v > 0) - (v < 0));
-        t[d] -= alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
+        const double v = v_now[d], w = w_now[d];
+        f_damp[d] = -alpha * std::abs(f[d]) * ((v > 0) - (v < 0));
+        t_damp[d] = -alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
       }
+      f += f_damp;
+      t += t_damp;
     }
+    const Vec3 v_before = p.velocity[a], w_before = p.angular_velocity[a];
     p.velocity[a] += f / p.mass[a] * dt;             // eqs. 3-4
     p.position[a] += p.velocity[a] * dt;             // eq. 5
     p.angular_velocity[a] += t / p.inertia[a] * dt;  // eqs. 6-7
+    // Damping power at t, with the velocity at t as the mean of the two half steps.
+    if (alpha > 0.0)
+      damping_work_[a] -=
+          0.5 * dt *
+          (f_damp.dot(v_before + p.velocity[a]) + t_damp.dot(w_before + p.angular_velocity[a]));
     const Vec3 dtheta = p.angular_velocity[a] * dt;  // eq. 8
     p.total_rotation[a] += dtheta;
     if (orient) {
@@ -405,18 +434,54 @@ void Simulation::report_instability(int a, const char* what) const {
   throw InstabilityError(s.str());
 }
 
+namespace {
+// Adds the time since the last call to one pass's total: one clock read per pass.
+class PassClock {
+ public:
+  void lap(double& total) {
+    const auto now = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+}  // namespace
+
+void Simulation::report_fast_wall(const Wall& w) const {
+  std::ostringstream s;
+  s << "instability at step " << steps_ << " (t = " << time_ << " s): a wall moving at "
+    << w.velocity.norm() << " m/s travels " << w.velocity.norm() * dt_
+    << " m per step, more than half the Verlet skin (" << options_.skin
+    << " m): contacts would be missed. Likely cause: a tool or platen far faster than the "
+       "wave speed; lower its speed or raise neighbor.skin.";
+  throw InstabilityError(s.str());
+}
+
 void Simulation::step() {
+  PassClock clock;
+  auto& t = pass_seconds_;
   if (needs_rebuild_) rebuild();
+  if (initial_energy_ < 0.0)  // before any force acts: the budget's starting point
+    initial_energy_ = particles_.kinetic_energy() + bond_energy() + contact_energy();
+  clock.lap(t.rebuild);
   compute_bond_forces();
   break_bonds();
+  clock.lap(t.bonds);
   compute_contact_forces();
+  clock.lap(t.contacts);
   gather_forces();
+  clock.lap(t.gather);
   compute_wall_forces();
+  clock.lap(t.walls);
   integrate();
+  clock.lap(t.integrate);
   if (initial_kinetic_ < 0.0) initial_kinetic_ = particles_.kinetic_energy();
   double wall_move = 0.0;
   for (auto& w : walls_) {
     const Vec3 d = w.velocity * dt_;
+    if (d.norm() > 0.5 * options_.skin) report_fast_wall(w);
     boundary_work_ -= w.reaction.dot(d);  // the wall pushes the spheres with -reaction
     w.point += d;
     w.displacement += d;
@@ -425,17 +490,20 @@ void Simulation::step() {
   }
   time_ += dt_;
   ++steps_;
-  if (2.0 * max_displacement_ > options_.skin || max_displacement_ + wall_move > options_.skin)
+  if (2.0 * max_displacement_ > options_.skin || max_displacement_ + wall_move > options_.skin ||
+      options_.always_rebuild)
     needs_rebuild_ = true;
 }
 
 void Simulation::check_energy_balance() {
   const double kinetic = particles_.kinetic_energy();
-  const double budget = std::max(0.0, initial_kinetic_) + std::max(0.0, boundary_work_);
+  // Initial kinetic and elastic energy (overlapping unbonded spheres push apart) plus work in.
+  const double budget = std::max(0.0, initial_energy_) + std::max(0.0, boundary_work_);
   if (kinetic <= 1.1 * budget + 1e-30) return;
   std::ostringstream s;
   s << "instability at step " << steps_ << " (t = " << time_ << " s): the kinetic energy "
-    << kinetic << " J exceeds the initial kinetic energy plus the work done by the boundaries ("
+    << kinetic
+    << " J exceeds the initial kinetic and elastic energy plus the work done by the boundaries ("
     << budget << " J). Likely cause: ";
   if (dt_ > dt_critical_)
     s << "the time step " << dt_ << " s exceeds the critical step " << dt_critical_
@@ -459,6 +527,71 @@ double Simulation::bond_energy() const {
     e += bond_brittle_energy(options_.bond, u, bonds_.shear[b]);
   }
   return e;
+}
+
+namespace {
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+std::size_t bytes(const PairArrays& a) {
+  return bytes(a.i) + bytes(a.j) + bytes(a.shear) + bytes(a.reach) + bytes(a.rolling) +
+         bytes(a.force) + bytes(a.torque_i) + bytes(a.torque_j) + bytes(a.work);
+}
+}  // namespace
+
+std::size_t Simulation::memory_bytes() const {
+  const auto& p = particles_;
+  std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) +
+                  bytes(p.force) + bytes(p.torque) + bytes(p.total_rotation) +
+                  bytes(p.orientation) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia) +
+                  bytes(p.fixed) + bytes(position_at_rebuild_) + bytes(damping_work_);
+  b += bytes(bonds_) + bytes(bond_rest_) + bytes(bond_reduced_mass_) + bytes(bond_intact_) +
+       bytes(bond_failure_) + bytes(bond_gather_start_) + bytes(bond_gather_);
+  for (const auto& list : bonded_to_) b += bytes(list) + sizeof(list);
+  b += bytes(contacts_) + bytes(contact_gather_start_) + bytes(contact_gather_);
+  for (const auto& w : walls_) b += bytes(w.candidates) + bytes(w.shear);
+  return b + bytes(breaks_);
+}
+
+double Simulation::contact_energy() const {
+  const auto& p = particles_;
+  double e = 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const double overlap =
+        contacts_.reach[c] - (p.position[contacts_.j[c]] - p.position[contacts_.i[c]]).norm();
+    if (overlap > 0.0)
+      e += 0.5 * contact_.k_n * overlap * overlap +
+           0.5 * contact_.k_T * contacts_.shear[c].squaredNorm();
+  }
+  for (const auto& w : walls_)
+    for (std::size_t c = 0; c < w.candidates.size(); ++c) {
+      const int a = w.candidates[c];
+      const double overlap = p.radius[a] - w.distance(p.position[a]);
+      if (overlap > 0.0)
+        e += 0.5 * w.stiffness * overlap * overlap +
+             0.5 * w.shear_stiffness * w.shear[c].squaredNorm();
+    }
+  return e;
+}
+
+EnergyBudget Simulation::energy() const {
+  EnergyBudget b;
+  b.boundary_work = boundary_work_;
+  b.initial = std::max(0.0, initial_energy_);
+  b.kinetic = particles_.kinetic_energy();
+  b.bond_elastic = bond_energy();
+  b.contact_elastic = contact_energy();
+  for (double e : damping_work_) b.damping += e;
+  b.friction = friction_work_;
+  b.broken = broken_energy_;
+  return b;
+}
+
+double EnergyBudget::balance_error() const {
+  const double in = boundary_work + initial;
+  const double out = kinetic + bond_elastic + contact_elastic + damping + friction + broken;
+  return in > 0.0 ? (out - in) / in : 0.0;
 }
 
 int Simulation::touching_contacts() const {

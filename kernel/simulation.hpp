@@ -39,6 +39,7 @@ struct PairArrays {
   std::vector<Vec3> force;     ///< force on i this step [N]
   std::vector<Vec3> torque_i;  ///< torque on i this step [N m]
   std::vector<Vec3> torque_j;  ///< torque on j this step [N m]
+  std::vector<double> work;    ///< contacts: energy dissipated by sliding this step [J]
   /// Contacts only: the centre distance below which the pair pushes apart [m]. r_i + r_j,
   /// except for a broken bond: its rest length, so that the bond's compressive force carries
   /// on without a jump when it breaks (no energy injected), and so that a bond made across a
@@ -51,6 +52,33 @@ struct PairArrays {
   void push(int a, int b, const Vec3& s, double contact_reach = 0.0,
             const Vec3& moment = Vec3::Zero());
   void resize_outputs();
+};
+
+/// Bumped whenever a kernel change alters simulated results (not just their speed), so that
+/// journaled runs of an older kernel are simulated again rather than reused. 2: local damping
+/// takes the velocity at t and the critical step includes it.
+inline constexpr int kResultsRevision = 2;
+
+/// Wall time spent in each pass of step() since the start [s]; what `rockdem bench` reports.
+struct PassSeconds {
+  double rebuild = 0, bonds = 0, contacts = 0, gather = 0, walls = 0, integrate = 0;
+  double total() const { return rebuild + bonds + contacts + gather + walls + integrate; }
+};
+
+/// Where the work done on the spheres has gone [J]. With W the boundary work and E0 the
+/// initial kinetic + elastic energy, W + E0 = kinetic + bond + contact + damping + friction +
+/// broken; balance_error() is the relative mismatch. Viscous and rolling-resistance
+/// dissipation are not itemised (both off by default): with them on, they show as error.
+struct EnergyBudget {
+  double boundary_work = 0;    ///< work of the moving walls on the spheres
+  double initial = 0;          ///< kinetic + elastic energy at the first step
+  double kinetic = 0;          ///< translational + rotational, half-step velocities
+  double bond_elastic = 0;     ///< stored in intact bonds
+  double contact_elastic = 0;  ///< stored in touching sphere-sphere and sphere-wall contacts
+  double damping = 0;          ///< dissipated by local (Cundall) damping
+  double friction = 0;         ///< dissipated by Coulomb sliding
+  double broken = 0;           ///< released by breaking bonds (less what their contacts keep)
+  double balance_error() const;
 };
 
 class Simulation {
@@ -103,6 +131,13 @@ class Simulation {
   void check_energy_balance();
   /// Spheres frozen after leaving the domain (options.freeze_escaped).
   int escaped_count() const { return escaped_; }
+  const PassSeconds& pass_seconds() const { return pass_seconds_; }
+  /// The energy budget now; O(N + bonds + contacts).
+  EnergyBudget energy() const;
+  /// Elastic energy in touching sphere-sphere and sphere-wall contacts [J].
+  double contact_energy() const;
+  /// Bytes held by the particle, bond, contact and wall arrays (capacities) [B].
+  std::size_t memory_bytes() const;
 
  private:
   void rebuild();
@@ -115,6 +150,7 @@ class Simulation {
   void compute_wall_forces();
   void integrate();
   [[noreturn]] void report_instability(int particle, const char* what) const;
+  [[noreturn]] void report_fast_wall(const Wall& w) const;
   void freeze_escaped();
 
   Particles particles_;
@@ -149,6 +185,13 @@ class Simulation {
   int escaped_ = 0;
   double boundary_work_ = 0.0;
   double initial_kinetic_ = -1.0;
+  PassSeconds pass_seconds_;
+  // Energy accounting (energy()): damping work is kept per particle so that its sum does not
+  // depend on the thread count; friction and broken-bond energy are summed in fixed order.
+  std::vector<double> damping_work_;
+  double friction_work_ = 0.0;
+  double broken_energy_ = 0.0;
+  double initial_energy_ = -1.0;
 };
 
 }  // namespace rockdem::kernel

@@ -28,7 +28,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
                local_damping, error) &&
          check(viscous_damping >= 0.0 && viscous_damping <= 1.0, "viscous_damping", "[0, 1]",
                viscous_damping, error) &&
-         check(time_step_safety > 0.0 && time_step_safety <= 2.0, "time_step_safety", "(0, 2]",
+         check(time_step_safety > 0.0 && time_step_safety <= 10.0, "time_step_safety", "(0, 10]",
                time_step_safety, error) &&
          check(fixed_time_step >= 0.0 && std::isfinite(fixed_time_step), "fixed_time_step",
                "[0, inf) s", fixed_time_step, error) &&

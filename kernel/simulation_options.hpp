@@ -30,11 +30,14 @@ struct SimulationOptions {
   double viscous_damping =
       0.0;  ///< normal viscous contact damping, fraction of critical [0, 1] [-]
   double time_step_safety =
-      0.8;  ///< dt = safety * dt_cr, (0, 2]; > 1 only for stability studies [-]
+      0.9;  ///< dt = safety * dt_cr (damping included), (0, 10]; > 1 only for studies [-]
   TimeStepEstimate estimate = TimeStepEstimate::kElement;
   double fixed_time_step = 0.0;    ///< if > 0, used instead of the estimate (stability studies) [s]
   double skin = 0.0;               ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
   bool track_orientation = false;  ///< integrate quaternions as well as the rotation vector
+  /// Rebuild the neighbour lists every step instead of only once something has moved half
+  /// the skin: for benchmarks measuring what the skin saves; results do not change.
+  bool always_rebuild = false;
   /// Loops over fewer items than this run on one thread: a parallel region costs microseconds,
   /// more than a few thousand pair updates. Results do not depend on it.
   long parallel_threshold = 4096;

@@ -39,9 +39,10 @@ double estimate_max_frequency(std::span<const InteractionStiffness> interactions
   return omega;
 }
 
-double critical_time_step(double omega_max, double viscous_ratio) {
+double critical_time_step(double omega_max, double viscous_ratio, double local_damping) {
   if (omega_max <= 0.0) return std::numeric_limits<double>::infinity();
-  return 2.0 / omega_max * (std::sqrt(1.0 + viscous_ratio * viscous_ratio) - viscous_ratio);
+  return 2.0 / omega_max * (std::sqrt(1.0 + viscous_ratio * viscous_ratio) - viscous_ratio) /
+         std::sqrt(1.0 + local_damping);
 }
 
 }  // namespace rockdem::kernel

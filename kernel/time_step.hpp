@@ -26,8 +26,12 @@ double estimate_max_frequency(std::span<const InteractionStiffness> interactions
                               std::span<const double> mass, std::span<const double> inertia,
                               std::span<const double> radius, TimeStepEstimate estimate);
 
-/// dt_cr [s] for omega_max [rad/s] and normal viscous damping ratio xi:
-/// 2/omega (sqrt(1 + xi^2) - xi), the stability limit of the damped central difference.
-double critical_time_step(double omega_max, double viscous_ratio);
+/// dt_cr [s] for omega_max [rad/s], normal viscous damping ratio xi and Cundall local damping
+/// alpha: 2/omega (sqrt(1 + xi^2) - xi) / sqrt(1 + alpha). The first factor is the limit of
+/// the viscously damped central difference. Local damping adds alpha |f| along the force
+/// whenever the force opposes the motion, so over those half-cycles the spring acts as
+/// (1 + alpha) k: measured on a bonded pair, the limit is dt_cr / sqrt(1 + alpha) to 0.01 for
+/// alpha = 0.3, 0.7, 0.9 and k_T/k_n = 0.01 to 1 (tests/test_time_step.cpp).
+double critical_time_step(double omega_max, double viscous_ratio, double local_damping = 0.0);
 
 }  // namespace rockdem::kernel

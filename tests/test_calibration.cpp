@@ -58,16 +58,17 @@ TEST(ResponseCurve, FewPointsMoveOnlyTheScale) {
 }
 
 // Round trip: pick micro-parameters, simulate their macro properties, calibrate from those,
-// and recover them. Small specimens (10 particles across) and one packing, at a 5x faster
-// dimensionless rate than the default, so it runs in about a minute; fitting and checking on
-// the same packing tests the search itself, free of packing-to-packing scatter.
+// and recover them. Small specimens (10 particles across) and one packing at the default
+// dimensionless rate, so it runs in about a minute and a half; fitting and checking on the
+// same packing tests the search itself, free of packing-to-packing scatter. (At 2.5 x the
+// default rate, a single small specimen's sigma_c jumped by 4 % between nearby parameters.)
 TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   CalibrationOptions options;
   CalibrationSetup& s = options.setup;
   s.radius = 1e-3;
   s.resolution = 10;
   s.density = 2500;
-  s.dimensionless_rate = 1e-2;
+  s.dimensionless_rate = 4e-3;
   options.fit_seeds = {7};
   options.verify_seeds = {7};
   const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};

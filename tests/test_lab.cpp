@@ -47,7 +47,7 @@ TEST(Lab, UcsReachesPostPeakWithPlausibleProperties) {
   EXPECT_GT(r.curve.back().tensile_breaks + r.curve.back().shear_breaks, 0);
   EXPECT_LT(r.curve.back().stress, 0.7 * r.sigma_c + 1e-9);
   EXPECT_GE(r.fit_last - r.fit_first, 10u);
-  EXPECT_LE(r.dt, 0.8 * r.dt_critical * (1 + 1e-12));
+  EXPECT_LE(r.dt, 0.9 * r.dt_critical * (1 + 1e-12));
 }
 
 TEST(Lab, SameSeedSameResultAnyThreadCount) {

@@ -38,13 +38,15 @@ TEST(TimeStep, ElementEstimateBoundsAChainPairEstimateDoesNot) {
 TEST(TimeStep, ViscousDampingShortensTheLimit) {
   EXPECT_DOUBLE_EQ(critical_time_step(1000.0, 0.0), 2e-3);
   EXPECT_LT(critical_time_step(1000.0, 0.2), 2e-3);
+  EXPECT_DOUBLE_EQ(critical_time_step(1000.0, 0.0, 0.7), 2e-3 / std::sqrt(1.7));
 }
 
 namespace {
 
 // A free bonded pair excited in one mode, stepped with dt = factor x dt_cr. Returns the largest
 // bond stretch or shear seen; throws InstabilityError if the run blows up.
-double run_pair(double factor, double kt_ratio, const Vec3& kick, long steps) {
+double run_pair(double factor, double kt_ratio, const Vec3& kick, long steps,
+                double local_damping = 0.0) {
   const double r = 1e-3, k = 1e6;
   Particles p;
   p.add(Vec3::Zero(), r, 2500.0);
@@ -52,7 +54,7 @@ double run_pair(double factor, double kt_ratio, const Vec3& kick, long steps) {
   p.velocity[1] = kick;
   SimulationOptions o;
   o.bond = {k, kt_ratio * k, 1e12, 1e12, 0.0};
-  o.local_damping = 0.0;
+  o.local_damping = local_damping;
   o.domain = Eigen::AlignedBox3d(Vec3::Constant(-0.1), Vec3::Constant(0.1));
   // Measure dt_cr with a first simulation, then run with the fixed step.
   Simulation probe(p, o);
@@ -91,4 +93,27 @@ TEST(TimeStep, AboveCriticalDivergesAndIsDetectedNormalMode) {
 TEST(TimeStep, TangentialModeWithRotationHasTheSameLimit) {
   EXPECT_LT(run_pair(0.98, 1.0, Vec3(0, 1e-3, 0), 20000), 1e-6);
   EXPECT_THROW(run_pair(1.05, 1.0, Vec3(0, 1e-3, 0), 20000), InstabilityError);
+}
+
+// Cundall local damping lowers the limit (kernel/time_step.hpp): a step just below the damped
+// estimate rings down for every stiffness ratio. For alpha = 0.7 and 0.9 a step 5 % above it
+// diverges although it is well below the undamped limit (0.77 and 0.73 of it), so the estimate
+// is tight there; for alpha = 0.3 this pair diverges only 10-15 % above it (conservative).
+// Before the estimate knew of local damping, safety 0.8 with alpha = 0.7 was unstable here.
+TEST(TimeStep, LocalDampingLimitHoldsForEveryStiffnessRatio) {
+  for (double alpha : {0.3, 0.7, 0.9})
+    for (double kt : {0.01, 0.2, 1.0}) {
+      const Vec3 kick(1e-3, 1e-3, 0);  // both modes; the free amplitude is ~2e-9 m
+      auto grows = [&](double factor) {
+        try {
+          return run_pair(factor, kt, kick, 20000, alpha) > 1e-6;
+        } catch (const InstabilityError&) {
+          return true;
+        }
+      };
+      EXPECT_FALSE(grows(0.98)) << alpha << " " << kt;
+      if (alpha >= 0.7) {
+        EXPECT_TRUE(grows(1.05)) << alpha << " " << kt;
+      }
+    }
 }

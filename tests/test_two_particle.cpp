@@ -106,7 +106,9 @@ TEST(TwoParticle, CoulombSlipAfterDebonding) {
   const Vec3 v(0, 0, 0.001);
   double z = 0.0;
   bool slid = false;
-  for (int k = 0; k < 20000; ++k) {
+  // Far enough to slide (from k_T z = mu F_n, z = 1.25 um), not so far that the tangential
+  // offset parts the spheres (z^2 / 4r = overlap at z = 63 um).
+  while (z < 4e-5) {
     drive(s, v);
     z += v.z() * s.time_step();
     const auto& p = s.particles();

@@ -24,4 +24,4 @@ damping:
   local: 0.7
   viscous: 0.0
 time_step:
-  safety: 0.8
+  safety: 0.9

@@ -2,10 +2,10 @@
 rock: roundtrip
 status: calibrated
 material:
-  k_n: 91346005.825589925 N/m
-  k_T: 22689636.774066374 N/m
-  R_n: 195.70292627527465 N
-  R_T: 201.43595429491504 N
+  k_n: 91341261.754481331 N/m
+  k_T: 22704063.727413766 N/m
+  R_n: 196.52420018331682 N
+  R_T: 196.52420057887409 N
   friction: 0.5
   density: 2600 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
@@ -17,49 +17,49 @@ specimen:
   brazilian: {shape: disc, diameter: 50.000000008000001 mm, height: 25.000000004 mm}
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
-  dimensionless_rate: 0.002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.10643339132421568 1/s
-  brazilian_strain_rate: 0.21286678264843137 1/s
+  dimensionless_rate: 0.0040000000000000001  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
+  ucs_strain_rate: 0.21376563630695486 1/s
+  brazilian_strain_rate: 0.42753127261390972 1/s
   approach_factor: 4
-time_step: {safety: 0.80000000000000004}
+time_step: {safety: 0.90000000000000002}
 dimensionless:
-  k_T/k_n: 0.24839221560916938
-  R_T/R_n: 1.0292945441785391
-  R_n/(k_n r): 0.0011997638835557817  # breaking stretch of the result
-  E r/k_n: 0.38763226418491081
-  sigma_c r^2/R_n: 0.56865275380439495
-  sigma_t r^2/R_n: 0.1074277613396131  # means over the fitting packings
-target: {E: 19828.849071783414 MPa, nu: 0.20653859029999999, sigma_c: 34.521184249573786 MPa, sigma_t: 6.6678352577038353 MPa}
+  k_T/k_n: 0.2485630622055631
+  R_T/R_n: 1.0000000020127662
+  R_n/(k_n r): 0.0012048613077063112  # breaking stretch of the result
+  E r/k_n: 0.3875916725203844
+  sigma_c r^2/R_n: 0.56237105417933864
+  sigma_t r^2/R_n: 0.10925419413960508  # means over the fitting packings
+target: {E: 19825.742948411196 MPa, nu: 0.20654478239999999, sigma_c: 34.797147052826659 MPa, sigma_t: 6.7069028958802095 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
-  E: {mean: 20080.446754545141 MPa, std: 328.65536489423306 MPa, n: 3, values: [20438.841480099614, 20009.32003715698, 19793.178746378828]}
-  nu: {mean: 0.20710564581637875, std: 0.0028413365725036637, n: 3, values: [0.20755541260684987, 0.20969527408285091, 0.20406625075943544]}
-  sigma_c: {mean: 35.16647499256203 MPa, std: 0.20612160294298246 MPa, n: 3, values: [35.381873065828721, 34.971089767024537, 35.146462144832853]}
-  sigma_t: {mean: 6.7976089534566349 MPa, std: 0.45625779182864629 MPa, n: 3, values: [6.3608902900154352, 6.7607648773709288, 7.2711716929835397]}
-errors: {E: 0.012688466277135158, nu: 0.00056705551637875606, sigma_c: 0.018692601572503076, sigma_t: 0.019462642782432704}  # verified means against targets; relative, nu absolute
+  E: {mean: 20053.7133614384 MPa, std: 335.36970787275482 MPa, n: 3, values: [20426.429787021709, 19958.375424047117, 19776.334873246378]}
+  nu: {mean: 0.20709494848709331, std: 0.0028647990971075619, n: 3, values: [0.20750826945578013, 0.20973063706636277, 0.20404593893913697]}
+  sigma_c: {mean: 34.889339032191252 MPa, std: 0.38009205077059605 MPa, n: 3, values: [34.790581617374727, 34.5683730395928, 35.309062439606237]}
+  sigma_t: {mean: 6.708477011680916 MPa, std: 0.38774229957230977 MPa, n: 3, values: [6.2948218743316255, 6.7669429903599463, 7.0636661703511772]}
+errors: {E: 0.011498707191977875, nu: 0.00055016608709332337, sigma_c: 0.0026494120114111119, sigma_t: 0.00023470084853527418}  # verified means against targets; relative, nu absolute
 fitting:
   seeds: [1, 2, 3]
   achieved:
-    E: {mean: 19828.84907178341 MPa, std: 604.80189745216433 MPa, n: 3, values: [20266.807684155519, 20080.963732390137, 19138.775798804571]}
-    nu: {mean: 0.20660055124948107, std: 0.0024209681628573538, n: 3, values: [0.20850890667757424, 0.2074154754306399, 0.20387727164022906]}
-    sigma_c: {mean: 34.899605683210723 MPa, std: 1.0373557287569317 MPa, n: 3, values: [35.254830417979804, 35.712684210525943, 33.731302421126429]}
-    sigma_t: {mean: 6.5931035857995894 MPa, std: 0.50106474868509376 MPa, n: 3, values: [6.6247160752124321, 6.0769810708603291, 7.0776136113260053]}
+    E: {mean: 19825.7429484112 MPa, std: 620.37731180735932 MPa, n: 3, values: [20279.102562575521, 20079.39303232991, 19118.733250328169]}
+    nu: {mean: 0.20653061597042821, std: 0.0023241124548346562, n: 3, values: [0.20835546445966416, 0.20732228817150142, 0.20391409528011897]}
+    sigma_c: {mean: 34.658921971714385 MPa, std: 1.1643757165596047 MPa, n: 3, values: [35.252128117272754, 35.40723547980064, 33.317402318069753]}
+    sigma_t: {mean: 6.7333348002643847 MPa, std: 0.36497984754197893 MPa, n: 3, values: [6.6455881379698623, 6.42022678518485, 7.1341894776384391]}
 verification:
   seeds: [1001, 1002, 1003]
 cost:
   elastic_probes: 15  # small-strain UCS, unbreakable bonds
-  strength_probes: 9  # UCS + Brazilian to just past the peak
+  strength_probes: 12  # UCS + Brazilian to just past the peak
   verification_runs: 3  # full UCS + Brazilian
-  full_runs: 12
-  laboratory_tests: 39  # UCS and Brazilian tests used, journaled ones included
-  simulated_now: 6  # of those, simulated by this invocation
-  read_from_journal: 24
-  dem_seconds: 926.451650599  # single-thread DEM time of all those tests
-  wall_seconds: 114.998570481  # this invocation
+  full_runs: 15
+  laboratory_tests: 45  # UCS and Brazilian tests used, journaled ones included
+  simulated_now: 0  # of those, simulated by this invocation
+  read_from_journal: 30
+  dem_seconds: 728.57126110000013  # single-thread DEM time of all those tests
+  wall_seconds: 0.012698104999999999  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: ec41607
-  date: 2026-12-14T03:51:52Z
+  commit: 0778e30
+  date: 2026-12-14T05:32:57Z
   target_file: data/targets/roundtrip.yaml
   command: build/rockdem calibrate data/targets/roundtrip.yaml -o data/params/roundtrip.yaml --threads 2

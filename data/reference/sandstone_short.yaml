@@ -9,9 +9,9 @@ ucs:
   config: cases/sandstone/ucs.yaml
   overrides: {specimen.diameter: 8 mm, specimen.height: 16 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, E: 0.002, nu: 0.002, sigma_c: 0.03}
-  expected: {particles: 521, bonds: 1681, E: 3817464903.8656788, nu: 0.17402645117398582, sigma_c: 114201863.95478351}
+  expected: {particles: 521, bonds: 1681, E: 3817455833.5847573, nu: 0.17402035090161982, sigma_c: 114097110.55883098}
 brazilian:
   config: cases/sandstone/brazilian.yaml
   overrides: {specimen.diameter: 12 mm, specimen.height: 6 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, sigma_t: 0.03}
-  expected: {particles: 439, bonds: 1421, sigma_t: 36554305.647187516}
+  expected: {particles: 439, bonds: 1421, sigma_t: 37729641.040085457}

@@ -1,23 +1,24 @@
 test: brazilian
 config: <calibration>
-sigma_t: 15702280.18  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.6731284233  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.1851851852  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.6459854015  # share within R/2; uniform = 0.25
-peak_force: 30831.35504  # N
-peak_strain: 0.006992296522
+sigma_t: 15736650.36  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.6596412137  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.2142857143  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.6271777003  # share within R/2; uniform = 0.25
+peak_force: 30898.84072  # N
+peak_strain: 0.00703242816
 particles: 1204
 bonds: 4286
 coordination_number: 7.119601329
-broken_bonds: {tensile: 451, shear: 0}
-steps: 65755
-dt: 2.210985892e-07  # s
-dt_critical: 2.763732365e-07  # s
-wall_seconds: 13.44369872
-setup_seconds: 0.671502472
-particle_steps_per_second: 5888931.435
-neighbour_rebuilds: 4
+broken_bonds: {tensile: 498, shear: 0}
+steps: 41077
+dt: 1.908172914e-07  # s
+dt_critical: 2.120192126e-07  # s
+wall_seconds: 9.966287112
+setup_seconds: 0.003093911
+particle_steps_per_second: 4962400.485
+neighbour_rebuilds: 3
 stop_reason: post_peak
+energy: {boundary_work: 6.332769518, initial: 0, kinetic: 0.007261094502, bonds: 2.779987811, contacts: 0.5273520472, damping: 2.21623403, friction: 0.04384795381, broken_bonds: 0.7611224782, balance_error: 0.000479394874}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -30,11 +31,11 @@ specimen:
   porosity: 0.3819420795
   mean_overlap: 0.01375776405
   max_overlap: 0.06039988495
-  residual_stress: 212977751.9  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.666681945
-  from_cache: false
+  residual_stress: 212876073.7  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.401947669  # 1/s
+strain_rate: 0.8017719619  # 1/s
 files:
   curve_csv: seed1002_brazilian_curve.csv
   curve_png: seed1002_brazilian_curve.png
@@ -42,6 +43,6 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: e78b065
-  date: 2026-12-14T02:51:56Z
+  commit: 0778e30
+  date: 2026-12-14T05:32:11Z
   command: ""

@@ -1,23 +1,24 @@
 test: brazilian
 config: <calibration>
-sigma_t: 15985412.03  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.6652359236  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.08333333333  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.6015625  # share within R/2; uniform = 0.25
-peak_force: 31387.28312  # N
-peak_strain: 0.006433818166
+sigma_t: 16677057.03  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.6607691897  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.1538461538  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.5910780669  # share within R/2; uniform = 0.25
+peak_force: 32745.3249  # N
+peak_strain: 0.007393348572
 particles: 1204
 bonds: 4125
 coordination_number: 6.852159468
-broken_bonds: {tensile: 461, shear: 0}
-steps: 55276
-dt: 2.256040379e-07  # s
-dt_critical: 2.820050474e-07  # s
-wall_seconds: 10.90795075
-setup_seconds: 0.699481078
-particle_steps_per_second: 6101265.538
-neighbour_rebuilds: 4
+broken_bonds: {tensile: 491, shear: 0}
+steps: 36001
+dt: 1.947056812e-07  # s
+dt_critical: 2.163396458e-07  # s
+wall_seconds: 7.004632055
+setup_seconds: 0.00445941
+particle_steps_per_second: 6188077.212
+neighbour_rebuilds: 7
 stop_reason: post_peak
+energy: {boundary_work: 6.905681991, initial: 2.890105924e-29, kinetic: 0.006685271132, bonds: 3.105728008, contacts: 0.5394382894, damping: 2.453910746, friction: 0.05439518489, broken_bonds: 0.7490006791, balance_error: 0.0005033808309}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -30,11 +31,11 @@ specimen:
   porosity: 0.3926873787
   mean_overlap: 0.006492780453
   max_overlap: 0.03008694866
-  residual_stress: 93350873.02  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.694865782
-  from_cache: false
+  residual_stress: 93306306.16  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.401947669  # 1/s
+strain_rate: 0.8017719619  # 1/s
 files:
   curve_csv: seed1003_brazilian_curve.csv
   curve_png: seed1003_brazilian_curve.png
@@ -42,6 +43,6 @@ files:
   breaks_png: seed1003_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: e78b065
-  date: 2026-12-14T02:53:32Z
+  commit: 0778e30
+  date: 2026-12-14T05:32:57Z
   command: ""

@@ -1,0 +1,90 @@
+// Energy balance: the work of the moving walls ends up as kinetic, elastic, damped, frictional
+// and broken-bond energy. Central differences conserve energy to O(dt^2), so the balance
+// closes to a small fraction, never exactly; a term left out would show as a large error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibrate/lab_ucs.hpp"
+#include "kernel/simulation.hpp"
+#include "test_helpers.hpp"
+
+using namespace rockdem;
+using kernel::Vec3;
+
+namespace {
+
+constexpr double kR = 1e-3, kDensity = 2500.0;
+
+kernel::SimulationOptions options(double local_damping) {
+  kernel::SimulationOptions o;
+  o.bond = {1e6, 4e5, 50.0, 40.0, 0.0};
+  o.local_damping = local_damping;
+  return o;
+}
+
+}  // namespace
+
+// A held sphere pressed between two walls, the upper one dragged sideways: once the contact
+// slides, the drag's work is the Coulomb dissipation plus the shear spring's energy.
+TEST(EnergyBalance, WallSlidingOverAHeldSphereIsFrictionWork) {
+  constexpr double overlap = 2e-5;
+  kernel::Particles p;
+  p.add(Vec3(0, 0, kR - overlap), kR, kDensity);
+  p.fixed[0] = 1;
+  kernel::Simulation s(std::move(p), options(0.0));
+  for (int side = 0; side < 2; ++side) {
+    kernel::Wall w;
+    w.normal = Vec3(0, 0, side == 0 ? 1.0 : -1.0);
+    w.point = side == 0 ? Vec3::Zero() : Vec3(0, 0, 2 * kR - 2 * overlap);
+    w.stiffness = 1e6;
+    w.shear_stiffness = 4e5;
+    w.friction = 0.6;
+    w.velocity = side == 0 ? Vec3::Zero() : Vec3(0.05, 0, 0);
+    s.add_wall(w);
+  }
+  s.run(20000);
+  const auto e = s.energy();
+  const double slid = 0.05 * s.time() - 0.6 * 20.0 / 4e5;  // drag distance less the spring's
+  EXPECT_NEAR(e.friction, 0.6 * 20.0 * slid, 1e-3 * e.friction);
+  EXPECT_LT(std::abs(e.balance_error()), 1e-4);
+}
+
+// A stretched bond released between two free spheres rings down under local damping: what
+// it stored ends as damping work (and what is left in motion and stretch).
+TEST(EnergyBalance, LocalDampingWorkIsWhatTheBondLoses) {
+  kernel::Particles p;
+  p.add(Vec3::Zero(), kR, kDensity);
+  p.add(Vec3(2 * kR, 0, 0), kR, kDensity);
+  auto o = options(0.7);
+  o.fixed_time_step = 3e-7;  // a tenth of dt_cr: the bookkeeping is tested, not the integrator
+  kernel::Simulation s(std::move(p), o);
+  s.add_bond(0, 1);
+  s.particles().position[1].x() += 1e-5;         // 10 N of tension, below R_n
+  s.particles().velocity[0] = Vec3(0, 1e-3, 0);  // and a shearing motion
+  s.run(50000);
+  const auto e = s.energy();
+  EXPECT_GT(e.damping, 0.9 * e.initial);
+  EXPECT_LT(std::abs(e.balance_error()), 2e-3)
+      << "damping " << e.damping << " initial " << e.initial << " bonds " << e.bond_elastic
+      << " kinetic " << e.kinetic;
+}
+
+TEST(EnergyBalance, UcsToPostPeakClosesWithinOnePercent) {
+  const auto c = ts::lab_config(
+      "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, "
+      "density: 2500 kg/m^3}\n"
+      "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3}\n"
+      "loading: {strain_rate: 10}\noutput: {snapshot: false, plot: false}\n",
+      calibrate::LabTest::kUcs);
+  const auto r = calibrate::run_ucs(c);
+  const auto& e = r.energy;
+  EXPECT_EQ(r.stop_reason, "post_peak");
+  EXPECT_GT(e.broken, 0.0);
+  EXPECT_GT(e.damping, 0.0);
+  EXPECT_GT(e.friction, 0.0);
+  EXPECT_LT(std::abs(e.balance_error()), 0.01)
+      << "work " << e.boundary_work << " kinetic " << e.kinetic << " bonds " << e.bond_elastic
+      << " contacts " << e.contact_elastic << " damping " << e.damping << " friction " << e.friction
+      << " broken " << e.broken;
+}
