@@ -94,7 +94,8 @@ add_executable(rockdem_tests
   tests/test_calibration.cpp
   tests/test_shipped_params.cpp
   tests/test_energy.cpp
-  tests/test_skips.cpp)
+  tests/test_skips.cpp
+  tests/test_bench.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_calibrate GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -88,3 +88,23 @@ TEST(EnergyBalance, UcsToPostPeakClosesWithinOnePercent) {
       << " contacts " << e.contact_elastic << " damping " << e.damping << " friction " << e.friction
       << " broken " << e.broken;
 }
+
+// A wall that would travel more than half the Verlet skin in one step would skip contacts:
+// the run stops with a message instead.
+TEST(Instability, TooFastWallStopsTheRunWithAMessage) {
+  kernel::Particles p;
+  p.add(Vec3(0, 0, kR), kR, kDensity);
+  kernel::Simulation s(std::move(p), options(0.0));
+  kernel::Wall w;
+  w.normal = Vec3::UnitZ();
+  w.stiffness = 1e6;
+  w.velocity = Vec3(0, 0, 1e3);  // ~3 mm per step against a 0.3 mm skin
+  s.add_wall(w);
+  try {
+    s.run(10);
+    FAIL() << "a wall outrunning the skin must stop the run";
+  } catch (const kernel::InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than half the Verlet skin"), std::string::npos)
+        << e.what();
+  }
+}
