@@ -89,7 +89,7 @@ Outcome run_overlapping(const Case& k) {
     p.add(specimen.packing.position[i], specimen.packing.radius[i] * (1.0 + k.overlap),
           c.material.density);
   auto options = calibrate::kernel_options(c);
-  options.skin = 0.3 * 0.5e-3;
+  options.skin = 0.0;  // the kernel default, 0.3 r_min (the config holds it as a fraction)
   // Unconfined, the packing bursts apart (1 % overlap already throws spheres at ~20 m/s):
   // the box is wide enough that none leaves it, so the energy balance can be read.
   options.domain = Eigen::AlignedBox3d(kernel::Vec3::Constant(-10.0), kernel::Vec3::Constant(10.0));

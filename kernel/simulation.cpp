@@ -477,7 +477,6 @@ void Simulation::step() {
   clock.lap(t.walls);
   integrate();
   clock.lap(t.integrate);
-  if (initial_kinetic_ < 0.0) initial_kinetic_ = particles_.kinetic_energy();
   double wall_move = 0.0;
   for (auto& w : walls_) {
     const Vec3 d = w.velocity * dt_;

@@ -184,7 +184,6 @@ class Simulation {
   int rebuilds_ = 0;
   int escaped_ = 0;
   double boundary_work_ = 0.0;
-  double initial_kinetic_ = -1.0;
   PassSeconds pass_seconds_;
   // Energy accounting (energy()): damping work is kept per particle so that its sum does not
   // depend on the thread count; friction and broken-bond energy are summed in fixed order.
