@@ -26,12 +26,28 @@ endif()
 
 set(ROCKDEM_WARNINGS -Wall -Wextra)
 
+# A separate build folder checks memory and undefined behaviour (make sanitize) and fuzzes the
+# readers (make fuzz); see docs/reliability.md.
+option(ROCKDEM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROCKDEM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(ROCKDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROCKDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROCKDEM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+endif()
+
 add_library(rockdem_kernel STATIC
   kernel/particles.cpp
   kernel/neighbor_list.cpp
   kernel/time_step.cpp
   kernel/simulation_options.cpp
   kernel/simulation.cpp
+  kernel/simulation_state.cpp
   kernel/tool_mesh.cpp
   kernel/tool_shapes.cpp)
 target_include_directories(rockdem_kernel PUBLIC ${CMAKE_SOURCE_DIR})
@@ -45,7 +61,9 @@ add_library(rockdem_io STATIC
   io/particle_snapshot.cpp
   io/plot.cpp
   io/stl_file.cpp
-  io/mesh_snapshot.cpp)
+  io/mesh_snapshot.cpp
+  io/checkpoint_file.cpp
+  io/content_hash.cpp)
 target_include_directories(rockdem_io PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockdem_io PUBLIC rockdem_kernel yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
 target_compile_options(rockdem_io PRIVATE ${ROCKDEM_WARNINGS})
@@ -94,6 +112,23 @@ target_link_libraries(rockdem PRIVATE rockdem_cutting)
 target_compile_options(rockdem PRIVATE ${ROCKDEM_WARNINGS})
 
 enable_testing()
+add_library(rockdem_fuzz_inputs STATIC tests/fuzz/fuzz_inputs.cpp)
+target_link_libraries(rockdem_fuzz_inputs PUBLIC rockdem_cutting)
+target_compile_options(rockdem_fuzz_inputs PRIVATE ${ROCKDEM_WARNINGS})
+if(ROCKDEM_FUZZ)
+  # Coverage guidance only where input is parsed and checked: instrumenting every Eigen helper
+  # as well made the sanitized test suite 30x slower.
+  set_source_files_properties(io/config_node.cpp io/units.cpp io/stl_file.cpp
+    kernel/tool_mesh.cpp calibrate/packing_file.cpp calibrate/lab_config.cpp
+    calibrate/target.cpp calibrate/params_file.cpp cutting/cut_config.cpp
+    tests/fuzz/fuzz_inputs.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  foreach(target config packing stl)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE rockdem_fuzz_inputs)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 add_executable(rockdem_tests
   tests/test_units.cpp
   tests/test_config_errors.cpp
@@ -113,8 +148,11 @@ add_executable(rockdem_tests
   tests/test_bench.cpp
   tests/test_tool.cpp
   tests/test_cut.cpp
-  tests/test_case_cutting.cpp)
-target_link_libraries(rockdem_tests PRIVATE rockdem_cutting GTest::gtest_main)
+  tests/test_case_cutting.cpp
+  tests/test_fuzz_regressions.cpp
+  tests/test_bad_inputs.cpp
+  tests/test_restart.cpp)
+target_link_libraries(rockdem_tests PRIVATE rockdem_fuzz_inputs GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                  ROCKDEM_BINARY="$<TARGET_FILE:rockdem>")

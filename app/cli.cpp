@@ -80,11 +80,14 @@ std::string usage(const std::string& command) {
            "  -h, --help         this help\n";
   if (command == "cut")
     return "usage: rockdem cut CASE.yaml [-o RESULT.yaml] [--set key=value ...] [--threads N]\n"
+           "                  [--restart RESULT_checkpoint.h5]\n"
            "Cutting test (docs/cutting.md): a rigid pick or disc cutter (or an STL tool) moving\n"
            "through a bonded block of calibrated rock. Writes the three force components as CSV\n"
            "and PNG, mean and peak forces over the steady part, the analytical models' forces\n"
            "(Evans, Goktan; CSM), specific energy, broken bonds, chips with their size\n"
-           "distribution, and HDF5 + XDMF snapshots of particles and tool.\n" +
+           "distribution, and HDF5 + XDMF snapshots of particles and tool. Writes an HDF5\n"
+           "checkpoint next to the result every output.checkpoint_interval (10 min); --restart\n"
+           "continues from it with the same command and ends with the same result.\n" +
            common;
   return "usage: rockdem COMMAND [options]\n"
          "commands:\n"
@@ -140,6 +143,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.seeds = static_cast<int>(parse_long("--seeds", value("--seeds"), 1, 1000));
     } else if (a == "--seed" && lab) {
       c.seed = parse_long("--seed", value("--seed"), 0, 1L << 40);
+    } else if (a == "--restart" && c.command == "cut") {
+      c.restart = value("--restart");
     } else if (a == "--sizes" && c.command == "bench") {
       c.bench_sizes = value("--sizes");
     } else if (a == "--steps" && c.command == "bench") {

@@ -20,6 +20,7 @@ struct CommandLine {
   long bench_steps = 0;         ///< bench --steps N (0: the default)
   bool bench_shuffled = false;  ///< bench --shuffled: also time a shuffled particle order
   bool bench_skips = false;     ///< bench --skips: also time without the skipped rebuilds
+  std::string restart;          ///< cut --restart CHECKPOINT.h5
   bool help = false;
   std::string joined;  ///< the whole command line, for provenance
 };

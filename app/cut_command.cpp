@@ -8,8 +8,20 @@
 #include "cutting/cut_report.hpp"
 #include "cutting/cut_run.hpp"
 #include "io/config_node.hpp"
+#include "io/content_hash.hpp"
 
 namespace rockdem::app {
+namespace {
+
+// Every file the case reads, for the result's provenance and the restart check.
+std::vector<std::string> case_inputs(const std::string& config_file, const cutting::CutConfig& c) {
+  std::vector<std::string> files{config_file};
+  if (!c.rock.params_file.empty()) files.push_back(c.rock.params_file);
+  if (c.tool.kind == cutting::ToolKind::kStl) files.push_back(c.tool.stl_file);
+  return files;
+}
+
+}  // namespace
 
 int run_cut_command(const CommandLine& cl) {
   if (cl.threads > 0) omp_set_num_threads(cl.threads);
@@ -21,14 +33,23 @@ int run_cut_command(const CommandLine& cl) {
       cl.output.empty()
           ? "results/" + std::filesystem::path(cl.config).stem().string() + "_cut.yaml"
           : cl.output;
-  std::filesystem::path folder = std::filesystem::path(output).parent_path();
+  const std::filesystem::path folder = std::filesystem::path(output).parent_path();
+  const std::string stem = std::filesystem::path(output).stem().string();
+  std::string overrides;
+  for (const auto& [key, value] : cl.sets) overrides += key + "=" + value + "\n";
+  if (cl.seed) overrides += "seed=" + std::to_string(*cl.seed) + "\n";
+  const std::vector<std::string> inputs = case_inputs(cl.config, config);
+  cutting::CutRunFiles files;
+  files.snapshot_base = config.output.snapshots > 0 ? (folder / (stem + "_snap")).string() : "";
+  files.checkpoint = (folder / (stem + "_checkpoint.h5")).string();
+  files.restart = cl.restart;
+  files.input_hash = io::inputs_hash(inputs, overrides);
+  if (!files.restart.empty()) cutting::check_restart(config, files);  // before writing anything
   if (!folder.empty()) std::filesystem::create_directories(folder);
-  const std::string snapshots =
-      config.output.snapshots > 0
-          ? (folder / (std::filesystem::path(output).stem().string() + "_snap")).string()
-          : "";
-  const cutting::CutResult result = cutting::run_cut(config, snapshots);
-  cutting::write_cut_result(output, config, result, {cl.config, cl.joined, omp_get_max_threads()});
+  const cutting::CutResult result = cutting::run_cut(config, files);
+  cutting::write_cut_result(output, config, result,
+                            {cl.config, cl.joined, omp_get_max_threads(), inputs});
+  std::filesystem::remove(files.checkpoint);  // the result supersedes it
   std::printf("%s\nresult: %s\n", cutting::summarize_cut(config, result).c_str(), output.c_str());
   return 0;
 }

@@ -63,7 +63,10 @@ int run(const app::CommandLine& cl) {
                 result.nu, result.sigma_c / 1e6, result.stop_reason.c_str());
     return 0;
   }
-  calibrate::write_lab_result(output, config, result, {cl.config, threads, cl.joined});
+  std::vector<std::string> inputs{cl.config};
+  if (config.specimen.packing == calibrate::PackingKind::kFile)
+    inputs.push_back(config.specimen.file);
+  calibrate::write_lab_result(output, config, result, {cl.config, threads, cl.joined, inputs});
   std::printf("%s\nresult: %s\n", calibrate::summarize(result).c_str(), output.c_str());
   return 0;
 }

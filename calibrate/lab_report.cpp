@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/content_hash.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/plot.hpp"
 #include "io/timestamp.hpp"
@@ -228,16 +229,28 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
     y << YAML::Key << "final_xdmf" << YAML::Value << name(stem + "_final.xdmf");
   }
   y << YAML::EndMap;
-  emit_provenance(y, info.command_line);
+  emit_provenance(y, info.command_line, info.inputs);
   y << YAML::EndMap;
   io::write_file_atomically(result_path, std::string(y.c_str()) + "\n");
 }
 
-void emit_provenance(YAML::Emitter& y, const std::string& command_line) {
+void emit_input_hashes(YAML::Emitter& y, const std::string& command_line,
+                       const std::vector<std::string>& inputs) {
+  y << YAML::Key << "inputs" << YAML::Value << YAML::BeginMap;
+  for (const auto& f : inputs) y << YAML::Key << f << YAML::Value << io::file_hash(f);
+  y << YAML::EndMap;
+  y << YAML::Key << "input_hash" << YAML::Value << io::inputs_hash(inputs, command_line)
+    << YAML::Comment("FNV-1a 64 of the input files and the command line");
+}
+
+void emit_provenance(YAML::Emitter& y, const std::string& command_line,
+                     const std::vector<std::string>& inputs) {
   y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap << YAML::Key << "rockdem"
     << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value << ROCKDEM_COMMIT
     << YAML::Key << "date" << YAML::Value << io::utc_timestamp() << YAML::Key << "command"
-    << YAML::Value << command_line << YAML::EndMap;
+    << YAML::Value << command_line;
+  emit_input_hashes(y, command_line, inputs);
+  y << YAML::EndMap;
 }
 
 std::string summarize(const LabResult& r) {

@@ -71,6 +71,8 @@ Packing generate_simple_cubic(const Container& container, double r, Container* f
 /// Reads "x y z r" rows in metres (Yade's ymport.textExt format; more columns ignored, '#'
 /// comments); throws io::InputError naming the file and line.
 Packing read_packing_text(const std::string& path);
+/// The same rows from memory; `path` only names the source in messages.
+Packing parse_packing_text(const std::string& text, const std::string& path);
 
 /// Overlap statistics and porosity of a packing in its container.
 void measure_packing(const Packing& p, const Container& c, double mean_radius,

@@ -7,6 +7,7 @@
 
 #include "calibrate/packing.hpp"
 #include "io/atomic_file.hpp"
+#include "io/content_hash.hpp"
 
 namespace rockdem::calibrate {
 namespace {
@@ -22,14 +23,6 @@ std::string cache_key(const Container& c, const RandomPackingOptions& o) {
     << " flat=" << c.flat_angle << " ratio=" << o.radius_ratio << " phi=" << o.solid_fraction
     << " seed=" << o.seed << " tol=" << o.overlap_tolerance << " steps=" << o.max_sweeps;
   return s.str();
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
 }
 
 bool load(const std::string& file, const std::string& key, Packing* p, PackingReport* report) {
@@ -96,7 +89,7 @@ std::string packing_cache_folder() {
 Packing cached_random_packing(const Container& c, const RandomPackingOptions& o,
                               PackingReport* report) {
   const std::string key = cache_key(c, o);
-  const std::string file = packing_cache_folder() + "/packing-" + fnv1a_hex(key) + ".h5";
+  const std::string file = packing_cache_folder() + "/packing-" + io::fnv1a_hex(key) + ".h5";
   Packing p;
   PackingReport local;
   if (std::filesystem::exists(file) && load(file, key, &p, &local)) {

@@ -12,6 +12,14 @@ Packing read_packing_text(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw io::InputError(path + ": packing file not found");
   std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (!in && !in.eof()) throw io::InputError(path + ": cannot read the packing file");
+  return parse_packing_text(buffer.str(), path);
+}
+
+Packing parse_packing_text(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   Packing p;
   std::string line;
   int number = 0;

@@ -1,5 +1,7 @@
 #include "calibrate/params_file.hpp"
 
+#include "calibrate/lab_report.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -165,6 +167,7 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "date" << YAML::Value << io::utc_timestamp();
   y << YAML::Key << "target_file" << YAML::Value << p.target_file;
   y << YAML::Key << "command" << YAML::Value << p.command;
+  emit_input_hashes(y, p.command, {p.target_file});
   y << YAML::EndMap;
   y << YAML::EndMap;
   io::write_file_atomically(path, std::string(y.c_str()) + "\n");
@@ -174,10 +177,15 @@ ParamsFile read_params(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   ParamsFile f;
+  root.allow_keys({"rock", "status", "material", "specimen", "damping", "loading", "time_step",
+                   "dimensionless", "target", "tolerance", "achieved", "errors", "fitting",
+                   "verification", "unreachable", "cost", "provenance"});
   f.rock = root.text("rock", {}, "rock");
   f.status = root.text("status", {"calibrated", "unreachable", "unverified"});
   const io::ConfigNode m = root.section("material");
   if (!root.has("material")) root.fail("material", "is missing");
+  // A calibration fits only these: a file carrying other material options was not made by it.
+  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density"});
   f.micro.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
   f.micro.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
   f.micro.R_n = m.quantity("R_n", dim::kForce, Range::positive());
@@ -187,12 +195,16 @@ ParamsFile read_params(const io::ConfigNode& root) {
   s.density = m.quantity("density", dim::kDensity, Range::positive());
   if (!root.has("specimen")) root.fail("specimen", "is missing");
   const io::ConfigNode sp = root.section("specimen");
+  sp.allow_keys({"radius", "radius_ratio", "resolution", "bond_gap", "ucs", "brazilian"});
   s.radius = sp.quantity("radius", dim::kLength, Range::positive());
   s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
   s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
   s.bond_gap = sp.number("bond_gap", Range::closed(0.0, 1.0));
   s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
+  root.section("damping").allow_keys({"local", "viscous"});
+  root.section("time_step").allow_keys({"safety"});
   const io::ConfigNode l = root.section("loading");
+  l.allow_keys({"dimensionless_rate", "ucs_strain_rate", "brazilian_strain_rate", "approach_factor"});
   s.dimensionless_rate =
       l.number("dimensionless_rate", Range::open(0.0, 1.0), s.dimensionless_rate);
   s.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), s.approach_factor);
@@ -200,6 +212,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
       root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
   if (!root.has("target")) root.fail("target", "is missing");
   const io::ConfigNode t = root.section("target");
+  t.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
   f.target.rock = f.rock;
   f.target.source = root.file();
   f.target.E = t.quantity("E", dim::kPressure, Range::positive());
@@ -209,6 +222,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.density = s.density;
   f.target.friction = f.micro.friction;
   const io::ConfigNode tol = root.section("tolerance");
+  tol.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
   f.target.tolerance.E = tol.number("E", Range::open(0.0, 1.0), 0.02);
   f.target.tolerance.nu = tol.number("nu", Range::open(0.0, 0.5), 0.01);
   f.target.tolerance.sigma_c = tol.number("sigma_c", Range::open(0.0, 1.0), 0.03);

@@ -87,17 +87,20 @@ Specimen import_packing(const SpecimenConfig& c) {
 
 }  // namespace
 
+std::string memory_problem(double n) {
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+  if (n * kBytesPerParticle <= 0.8 * memory) return "";
+  return "the specimen would need about " + std::to_string(static_cast<long long>(n)) +
+         " particles (" + std::to_string(static_cast<long long>(n * kBytesPerParticle / 1e9)) +
+         " GB), more than this machine's memory allows (" +
+         std::to_string(static_cast<long long>(0.8 * memory / kBytesPerParticle)) +
+         " particles); use a larger radius or a smaller specimen";
+}
+
 Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file) {
   if (c.packing == PackingKind::kFile) return import_packing(c);
-  const double n = estimate_particle_count(c);
-  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
-  if (n * kBytesPerParticle > 0.8 * memory)
-    throw io::InputError(config_file + ": key 'specimen.radius': the specimen would need about " +
-                         std::to_string(static_cast<long long>(n)) + " particles (" +
-                         std::to_string(static_cast<long long>(n * kBytesPerParticle / 1e9)) +
-                         " GB), more than this machine's memory allows (" +
-                         std::to_string(static_cast<long long>(0.8 * memory / kBytesPerParticle)) +
-                         " particles); use a larger radius or a smaller specimen");
+  if (const std::string problem = memory_problem(estimate_particle_count(c)); !problem.empty())
+    throw io::InputError(config_file + ": key 'specimen.radius': " + problem);
   Specimen s;
   s.mean_radius = c.radius;
   if (c.packing == PackingKind::kSimpleCubic) {

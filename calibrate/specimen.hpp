@@ -21,6 +21,10 @@ inline constexpr double kBytesPerParticle = 2048.0;
 /// Number of particles a random or lattice specimen will hold (before generating it).
 double estimate_particle_count(const SpecimenConfig& c);
 
+/// Empty if `particles` fit in this machine's memory; otherwise why not (estimated before
+/// anything is allocated).
+std::string memory_problem(double particles);
+
 /// Generates (or reads from the cache, or imports) the specimen. Throws io::InputError if it
 /// would not fit in memory, naming the config file and key.
 Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file);

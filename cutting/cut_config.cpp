@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <numbers>
 
+#include "calibrate/specimen.hpp"
+#include "io/stl_file.hpp"
+
 namespace rockdem::cutting {
 namespace {
 
@@ -80,6 +83,13 @@ BlockConfig read_block(const ConfigNode& b, double radius) {
   return c;
 }
 
+// Checked before anything is generated or written (the block is built in run_cut).
+void check_block_memory(const ConfigNode& root, const CutConfig& c) {
+  const double n = calibrate::estimate_particle_count(block_specimen_config(c));
+  if (const std::string problem = calibrate::memory_problem(n); !problem.empty())
+    root.section("rock").fail("radius", problem);
+}
+
 ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m) {
   const ConfigNode t = root.section("tool");
   t.allow_keys({"type", "friction", "stiffness", "file", "scale", "cone_angle", "tip_radius",
@@ -118,6 +128,7 @@ ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m)
       if (!std::filesystem::is_regular_file(c.stl_file))
         t.fail("file", "STL file '" + c.stl_file + "' not found");
       c.stl_scale = t.quantity("scale", dim::kNone, Range::positive(), 1e-3);
+      c.stl_mesh = io::read_stl(c.stl_file, c.stl_scale);  // a bad mesh stops the run here
       break;
   }
   return c;
@@ -198,6 +209,19 @@ void check_clearance(const ConfigNode& root, const CutConfig& c) {
 
 }  // namespace
 
+calibrate::SpecimenConfig block_specimen_config(const CutConfig& c) {
+  calibrate::SpecimenConfig s;
+  s.container.shape = calibrate::Shape::kBox;
+  s.container.width = c.block.length;
+  s.container.thickness = c.block.width;
+  s.container.height = c.block.height;
+  s.radius = c.rock.radius;
+  s.radius_ratio = c.rock.radius_ratio;
+  s.seed = c.block.seed;
+  s.bond_gap = c.rock.bond_gap;
+  return s;
+}
+
 calibrate::MaterialConfig rescale_material(const calibrate::MaterialConfig& m, double from_radius,
                                            double to_radius) {
   calibrate::MaterialConfig c = m;
@@ -220,16 +244,20 @@ CutConfig read_cut_config(const ConfigNode& root) {
   c.tool = read_tool(root, c.rock.material);
   c.motion = read_motion(root, c.tool.kind, c.block);
   check_clearance(root, c);
+  check_block_memory(root, c);
   const ConfigNode sleep = root.section("sleep");
   sleep.allow_keys({"enabled", "distance"});
   c.sleep.enabled = sleep.flag("enabled", true);
   c.sleep.distance =
       sleep.quantity("distance", dim::kLength, Range::positive(), 4.0 * c.motion.depth);
   const ConfigNode out = root.section("output");
-  out.allow_keys({"samples", "snapshots", "plot"});
+  out.allow_keys({"samples", "snapshots", "plot", "checkpoint_interval", "checkpoint_samples"});
   c.output.samples = static_cast<int>(out.integer("samples", 10, 1000000, 1000));
   c.output.snapshots = static_cast<int>(out.integer("snapshots", 0, 1000, 6));
   c.output.plot = out.flag("plot", true);
+  c.output.checkpoint_interval =
+      out.quantity("checkpoint_interval", dim::kTime, Range::non_negative(), 600.0);
+  c.output.checkpoint_samples = static_cast<int>(out.integer("checkpoint_samples", 0, 1000000, 0));
   const ConfigNode neighbor = root.section("neighbor");
   neighbor.allow_keys({"skin"});
   c.skin = neighbor.number("skin", Range{0.0, 2.0, true, false}, 0.3);

@@ -45,6 +45,7 @@ struct ToolConfig {
   kernel::DiscShape disc;
   std::string stl_file;     ///< kStl: surface mesh; its tip (lowest point) leads the cut
   double stl_scale = 1e-3;  ///< kStl: metres per file unit [m]
+  kernel::TriangleMesh stl_mesh;  ///< kStl: the file's mesh, read and checked with the config [m]
   double friction = 0.3;    ///< tool-rock Coulomb coefficient [-]
   double stiffness = 0;     ///< tool-sphere normal stiffness [N/m]; default the rock's k_n
 };
@@ -76,6 +77,11 @@ struct CutOutputConfig {
   int samples = 1000;  ///< force-history rows [-]
   int snapshots = 6;   ///< HDF5 + XDMF states along the cut [-]; 0: none
   bool plot = true;    ///< PNG plots
+  /// Wall-clock time between HDF5 checkpoints (RESULT_checkpoint.h5, for --restart) [s];
+  /// 0: none on a timer.
+  double checkpoint_interval = 600.0;
+  /// Also a checkpoint every this many force samples [-]; 0: none (deterministic; tests).
+  int checkpoint_samples = 0;
 };
 
 struct CutConfig {
@@ -91,6 +97,9 @@ struct CutConfig {
 
 /// Reads and validates; throws io::InputError naming the file, key and allowed range.
 CutConfig read_cut_config(const io::ConfigNode& root);
+
+/// The block as a box specimen (what build_specimen generates for the scene).
+calibrate::SpecimenConfig block_specimen_config(const CutConfig& c);
 
 /// The material at another mean radius by Huang's scaling: k_n, k_T scale with r, R_n, R_T
 /// with r^2, so E, nu, sigma_c and sigma_t are unchanged (docs/scaling.md).

@@ -265,7 +265,7 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
   if (!r.snapshots.empty())
     y << YAML::Key << "snapshots_xdmf" << YAML::Value << name(stem + "_snapshots.xdmf");
   y << YAML::EndMap;
-  calibrate::emit_provenance(y, info.command_line);
+  calibrate::emit_provenance(y, info.command_line, info.inputs);
   y << YAML::EndMap;
   io::write_file_atomically(result_path, std::string(y.c_str()) + "\n");
 }

@@ -13,6 +13,7 @@ struct CutRunInfo {
   std::string config_file;
   std::string command_line;
   int threads = 1;
+  std::vector<std::string> inputs;  ///< case, parameter and tool files, hashed in provenance
 };
 
 void write_cut_result(const std::string& result_path, const CutConfig& c, const CutResult& r,

@@ -6,6 +6,8 @@
 #include <filesystem>
 
 #include "cutting/cut_scene.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/errors.hpp"
 #include "io/mesh_snapshot.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/progress.hpp"
@@ -53,9 +55,18 @@ struct StatsAccumulator {
   }
 };
 
-void write_snapshot(const std::string& base, int index, const kernel::Simulation& sim,
-                    const std::vector<Vec3>& start, const kernel::Tool& tool, CutResult& r) {
-  const std::string stem = base + "_" + std::to_string(index);
+std::string snapshot_stem(const std::string& base, long index) {
+  return base + "_" + std::to_string(index);
+}
+
+std::vector<std::string> snapshot_files(const std::string& base, long index) {
+  const std::string name = std::filesystem::path(snapshot_stem(base, index)).filename().string();
+  return {name + "_particles.xdmf", name + "_tool.xdmf"};
+}
+
+void write_snapshot(const std::string& base, long index, const kernel::Simulation& sim,
+                    const std::vector<Vec3>& start, const kernel::Tool& tool) {
+  const std::string stem = snapshot_stem(base, index);
   io::SnapshotFields fields;
   const auto& p = sim.particles();
   fields.displacement.resize(p.size());
@@ -67,13 +78,150 @@ void write_snapshot(const std::string& base, int index, const kernel::Simulation
   }
   io::write_particle_snapshot(stem + "_particles", p, fields, sim.time());
   io::write_mesh_snapshot(stem + "_tool", tool.vertices, tool.mesh, sim.time());
-  const std::string name = std::filesystem::path(stem).filename().string();
-  r.snapshots.push_back({sim.time(), {name + "_particles.xdmf", name + "_tool.xdmf"}});
+}
+
+// Where the pass loop stands and what it has measured: with the kernel's state, all a
+// checkpoint needs to continue the run as if it had never stopped.
+struct RunState {
+  long pass = 0, step = 0, done = 0;  // pass, step within it, steps of all passes so far
+  std::vector<long> pass_steps;
+  long total_steps = 0;
+  bool pass_open = false;  // the pass's starting values below are set
+  double work_before = 0.0;
+  long broken_before = 0;
+  StatsAccumulator steady;
+  Vec3 moment_sum = Vec3::Zero();
+  double awake_sum = 0.0;
+  long awake_samples = 0;
+  double detached_before = 0.0;
+  std::vector<double> snapshot_times;
+  std::vector<ForceSample> samples;
+  std::vector<PassResult> passes;
+  double earlier_wall_seconds = 0.0;  // spent by the invocations before a restart
+  std::string input_hash;
+};
+
+void visit_samples(kernel::StateVisitor& v, std::vector<ForceSample>& samples) {
+  std::vector<long> pass, touching, broken;
+  std::vector<double> time, travel, asleep;
+  std::vector<Vec3> mean, max, moment;
+  for (const auto& s : samples) {
+    pass.push_back(s.pass), touching.push_back(s.touching), broken.push_back(s.broken);
+    time.push_back(s.time), travel.push_back(s.travel), asleep.push_back(s.asleep);
+    mean.push_back(s.mean), max.push_back(s.max), moment.push_back(s.moment);
+  }
+  v.array("pass", pass), v.array("touching", touching), v.array("broken", broken);
+  v.array("time", time), v.array("travel", travel), v.array("asleep", asleep);
+  v.array("mean", mean), v.array("max", max), v.array("moment", moment);
+  if (!v.loading()) return;
+  const std::size_t n = pass.size();
+  for (std::size_t m : {touching.size(), broken.size(), time.size(), travel.size(),
+                        asleep.size(), mean.size(), max.size(), moment.size()})
+    if (m != n) throw kernel::StateMismatch("force-sample arrays of different lengths");
+  samples.assign(n, {});
+  for (std::size_t k = 0; k < n; ++k) {
+    auto& s = samples[k];
+    s.pass = static_cast<int>(pass[k]), s.touching = static_cast<int>(touching[k]);
+    s.broken = static_cast<int>(broken[k]), s.time = time[k], s.travel = travel[k];
+    s.asleep = asleep[k], s.mean = mean[k], s.max = max[k], s.moment = moment[k];
+  }
+}
+
+void visit_passes(kernel::StateVisitor& v, std::vector<PassResult>& passes) {
+  long n = static_cast<long>(passes.size());
+  v.value("count", n);
+  if (v.loading()) {
+    if (n < 0 || n > 100000) throw kernel::StateMismatch("implausible number of passes");
+    passes.assign(n, {});
+  }
+  for (long k = 0; k < n; ++k)
+    v.group("pass_" + std::to_string(k), [&] {
+      PassResult& p = passes[k];
+      v.value("y", p.y), v.value("travel", p.travel), v.value("work", p.work);
+      v.value("broken", p.broken), v.value("detached_volume", p.detached_volume);
+      v.value("steady_mean", p.steady.mean), v.value("steady_std", p.steady.std);
+      v.value("steady_peak", p.steady.peak), v.value("steady_steps", p.steady.steps);
+      v.value("steady_moment", p.steady_moment);
+    });
+}
+
+void visit_run(kernel::StateVisitor& v, RunState& s) {
+  v.text("input_hash", s.input_hash);
+  v.value("pass", s.pass), v.value("step", s.step), v.value("done", s.done);
+  v.array("pass_steps", s.pass_steps), v.value("total_steps", s.total_steps);
+  v.value("pass_open", s.pass_open), v.value("work_before", s.work_before);
+  v.value("broken_before", s.broken_before);
+  v.value("steady_sum", s.steady.sum), v.value("steady_sum2", s.steady.sum2);
+  v.value("steady_peak", s.steady.peak), v.value("steady_n", s.steady.n);
+  v.value("moment_sum", s.moment_sum), v.value("awake_sum", s.awake_sum);
+  v.value("awake_samples", s.awake_samples), v.value("detached_before", s.detached_before);
+  v.array("snapshot_times", s.snapshot_times);
+  v.value("wall_seconds", s.earlier_wall_seconds);
+  v.group("samples", [&] { visit_samples(v, s.samples); });
+  v.group("passes", [&] { visit_passes(v, s.passes); });
+  if (v.loading() && (s.pass < 0 || s.pass >= static_cast<long>(s.pass_steps.size()) ||
+                      s.step < 0 || s.step > s.pass_steps[s.pass]))
+    throw kernel::StateMismatch("the run's position is outside its passes");
+}
+
+
+// Saves the run and the kernel together, atomically.
+void save_checkpoint(const std::string& path, RunState& state, kernel::Simulation& sim) {
+  io::write_checkpoint(path, [&](kernel::StateVisitor& v) {
+    v.group("run", [&] { visit_run(v, state); });
+    v.group("simulation", [&] { sim.visit_state(v); });
+  });
+}
+
+// Reads the run part of a checkpoint and checks it belongs to these inputs.
+RunState read_run_state(const CutConfig& c, const CutRunFiles& files) {
+  RunState state;
+  io::read_checkpoint(files.restart, [&](kernel::StateVisitor& v) {
+    v.group("run", [&] { visit_run(v, state); });
+  });
+  if (state.input_hash != files.input_hash)
+    throw io::InputError(files.restart + ": checkpoint was written for other inputs (hash " +
+                         state.input_hash + "; this case's inputs hash to " + files.input_hash +
+                         "): restart with the same case, parameter and tool files");
+  if (state.pass_steps.size() != c.motion.tracks.size())
+    throw io::InputError(files.restart + ": checkpoint has " +
+                         std::to_string(state.pass_steps.size()) + " passes, this case " +
+                         std::to_string(c.motion.tracks.size()));
+  return state;
+}
+
+// The loop's state from a checkpoint, then the tool placed for its pass and the kernel's state
+// over the freshly built scene.
+RunState resume(const CutConfig& c, const CutRunFiles& files, CutScene& scene) {
+  RunState state = read_run_state(c, files);
+  start_pass(c, scene, static_cast<int>(state.pass));
+  io::read_checkpoint(files.restart, [&](kernel::StateVisitor& v) {
+    v.group("simulation", [&] { scene.simulation->visit_state(v); });
+  });
+  return state;
+}
+
+// A fresh run: the first step builds the lists and the time step; pass lengths follow.
+RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& scene) {
+  RunState state;
+  state.input_hash = files.input_hash;
+  kernel::Simulation& sim = *scene.simulation;
+  sim.step();
+  const double dt = sim.time_step();
+  for (std::size_t k = 0; k < c.motion.tracks.size(); ++k) {
+    if (k > 0) start_pass(c, scene, static_cast<int>(k));
+    state.pass_steps.push_back(std::max(1L, std::lround(scene.duration / dt)));
+    state.total_steps += state.pass_steps.back();
+  }
+  start_pass(c, scene, 0);
+  return state;
 }
 
 }  // namespace
 
-CutResult run_cut(const CutConfig& c, const std::string& snapshot_base) {
+void check_restart(const CutConfig& c, const CutRunFiles& files) { read_run_state(c, files); }
+
+CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   const auto setup_start = std::chrono::steady_clock::now();
   CutScene scene = make_cut_scene(c);
   kernel::Simulation& sim = *scene.simulation;
@@ -85,48 +233,43 @@ CutResult run_cut(const CutConfig& c, const std::string& snapshot_base) {
   r.mean_radius = scene.mean_radius;
   r.solid_fraction = scene.solid_fraction;
   const std::vector<unsigned char> held = sim.particles().fixed;
-  const std::vector<Vec3> start = sim.particles().position;
+  const std::vector<Vec3> initial = sim.particles().position;
+  r.restarted = !files.restart.empty();
+  RunState st = r.restarted ? resume(c, files, scene) : start_fresh(c, files, scene);
   r.setup_seconds = seconds_since(setup_start);
 
   const auto run_start = std::chrono::steady_clock::now();
-  const int passes = static_cast<int>(c.motion.tracks.size());
-  sim.step();  // builds the lists and the time step
+  auto last_checkpoint = run_start;
   const double dt = sim.time_step();
-  long total_steps = 0;
-  std::vector<long> pass_steps;
-  for (int k = 0; k < passes; ++k) {
-    if (k > 0) start_pass(c, scene, k);
-    pass_steps.push_back(std::max(1L, std::lround(scene.duration / dt)));
-    total_steps += pass_steps.back();
-  }
-  start_pass(c, scene, 0);
-  const long every = std::max(1L, total_steps / c.output.samples);
+  const int passes = static_cast<int>(c.motion.tracks.size());
+  const long every = std::max(1L, st.total_steps / c.output.samples);
   const long snapshot_every =
-      c.output.snapshots > 0 ? std::max(1L, total_steps / c.output.snapshots) : 0;
+      c.output.snapshots > 0 ? std::max(1L, st.total_steps / c.output.snapshots) : 0;
+  const bool snapshots = snapshot_every > 0 && !files.snapshot_base.empty();
   io::Progress progress("cut");
-  long done = 0;
-  double awake_sum = 0.0;
-  long awake_samples = 0;
-  int snapshot_index = 0;
-  double detached_before = 0.0;
-  for (int k = 0; k < passes; ++k) {
-    if (k > 0) start_pass(c, scene, k);
+  for (int k = static_cast<int>(st.pass); k < passes; ++k) {
+    if (k > st.pass) start_pass(c, scene, k);
+    st.pass = k;
     kernel::Tool& tool = sim.tool(scene.tool);
-    const double work_before = tool.work;
-    const int broken_before = static_cast<int>(sim.breaks().size());
-    StatsAccumulator steady;
-    Vec3 moment_sum = Vec3::Zero();
-    const long n = pass_steps[k];
-    for (long s = 0; s < n;) {
+    if (!st.pass_open) {
+      st.pass_open = true;
+      st.step = 0;
+      st.work_before = tool.work;
+      st.broken_before = static_cast<long>(sim.breaks().size());
+      st.steady = {};
+      st.moment_sum = Vec3::Zero();
+    }
+    const long n = st.pass_steps[k];
+    while (st.step < n) {
       if (c.sleep.enabled) {
         sim.set_awake(awake_near_tool(sim, tool, c.block.height, c.sleep.distance));
-        awake_sum += 1.0 - static_cast<double>(sim.asleep_count()) / r.particles;
-        ++awake_samples;
+        st.awake_sum += 1.0 - static_cast<double>(sim.asleep_count()) / r.particles;
+        ++st.awake_samples;
       }
       ForceSample sample;
       sample.pass = k;
-      const long chunk = std::min(every, n - s);
-      for (long q = 0; q < chunk; ++q, ++s, ++done) {
+      const long chunk = std::min(every, n - st.step);
+      for (long q = 0; q < chunk; ++q, ++st.step, ++st.done) {
         sim.step();
         const ForceFrame f = force_frame(c, tool);
         const Vec3 on_tool = tool.reaction;
@@ -134,48 +277,68 @@ CutResult run_cut(const CutConfig& c, const std::string& snapshot_base) {
         sample.mean += components;
         sample.moment += tool.moment;
         sample.max = q == 0 ? components : sample.max.cwiseMax(components);
-        const double fraction = static_cast<double>(s) / n;
+        const double fraction = static_cast<double>(st.step) / n;
         if (fraction >= c.motion.steady_from && fraction <= c.motion.steady_to) {
-          steady.add(components);
-          moment_sum += tool.moment;
+          st.steady.add(components);
+          st.moment_sum += tool.moment;
         }
-        if (snapshot_every > 0 && done % snapshot_every == 0 && !snapshot_base.empty())
-          write_snapshot(snapshot_base, snapshot_index++, sim, start, tool, r);
+        if (snapshots && st.done % snapshot_every == 0) {
+          write_snapshot(files.snapshot_base, st.snapshot_times.size(), sim, initial, tool);
+          st.snapshot_times.push_back(sim.time());
+        }
       }
       sim.check_energy_balance();
       sample.mean /= static_cast<double>(chunk);
       sample.moment /= static_cast<double>(chunk);
       sample.time = sim.time();
-      sample.travel = c.motion.speed * dt * s;
+      sample.travel = c.motion.speed * dt * st.step;
       sample.touching = tool.touching;
       sample.broken = static_cast<int>(sim.breaks().size());
       sample.asleep = static_cast<double>(sim.asleep_count()) / r.particles;
-      r.samples.push_back(sample);
+      st.samples.push_back(sample);
       char line[200];
       std::snprintf(line, sizeof line,
                     "pass %d/%d  travel %.1f mm  F_c %.3g kN  F_n %.3g kN  broken %d  "
                     "asleep %.0f %%  step %ld/%ld",
                     k + 1, passes, 1e3 * sample.travel, 1e-3 * sample.mean.x(),
-                    1e-3 * sample.mean.y(), sample.broken, 100.0 * sample.asleep, done,
-                    total_steps);
+                    1e-3 * sample.mean.y(), sample.broken, 100.0 * sample.asleep, st.done,
+                    st.total_steps);
       progress.update(line);
+      const bool by_count = c.output.checkpoint_samples > 0 &&
+                            st.samples.size() % c.output.checkpoint_samples == 0;
+      const bool by_clock = c.output.checkpoint_interval > 0.0 &&
+                            seconds_since(last_checkpoint) >= c.output.checkpoint_interval;
+      if (!files.checkpoint.empty() && st.step < n && (by_count || by_clock)) {
+        st.earlier_wall_seconds += seconds_since(last_checkpoint);
+        last_checkpoint = std::chrono::steady_clock::now();
+        save_checkpoint(files.checkpoint, st, sim);
+        ++r.checkpoints;
+      }
     }
     PassResult pass;
     pass.y = c.motion.tracks[k];
     pass.travel = scene.travel;
-    pass.steady = steady.stats();
-    if (pass.steady.steps > 0) pass.steady_moment = moment_sum / pass.steady.steps;
-    pass.work = tool.work - work_before;
-    pass.broken = static_cast<int>(sim.breaks().size()) - broken_before;
+    pass.steady = st.steady.stats();
+    if (pass.steady.steps > 0) pass.steady_moment = st.moment_sum / pass.steady.steps;
+    pass.work = tool.work - st.work_before;
+    pass.broken = static_cast<int>(sim.breaks().size() - st.broken_before);
     const double detached = find_chips(sim, held, r.solid_fraction).detached_volume;
-    pass.detached_volume = detached - detached_before;
-    detached_before = detached;
-    r.passes.push_back(pass);
+    pass.detached_volume = detached - st.detached_before;
+    st.detached_before = detached;
+    st.passes.push_back(pass);
+    st.pass_open = false;
   }
-  if (!snapshot_base.empty() && c.output.snapshots > 0)
-    write_snapshot(snapshot_base, snapshot_index++, sim, start, sim.tool(scene.tool), r);
+  if (!files.snapshot_base.empty() && c.output.snapshots > 0) {
+    write_snapshot(files.snapshot_base, st.snapshot_times.size(), sim, initial,
+                   sim.tool(scene.tool));
+    st.snapshot_times.push_back(sim.time());
+  }
   progress.finish();
-  r.wall_seconds = seconds_since(run_start);
+  for (std::size_t k = 0; k < st.snapshot_times.size(); ++k)
+    r.snapshots.push_back({st.snapshot_times[k], snapshot_files(files.snapshot_base, k)});
+  r.samples = std::move(st.samples);
+  r.passes = std::move(st.passes);
+  r.wall_seconds = st.earlier_wall_seconds + seconds_since(last_checkpoint);
   r.steps = sim.steps();
   r.dt = sim.time_step();
   r.dt_critical = sim.critical_time_step();
@@ -184,7 +347,7 @@ CutResult run_cut(const CutConfig& c, const std::string& snapshot_base) {
   for (const auto& b : sim.breaks())
     (b.type == kernel::BondFailure::kTensile ? r.tensile : r.shear)++;
   r.chips = find_chips(sim, held, r.solid_fraction);
-  r.mean_awake_fraction = awake_samples ? awake_sum / awake_samples : 1.0;
+  r.mean_awake_fraction = st.awake_samples ? st.awake_sum / st.awake_samples : 1.0;
   const double work = sim.tool(scene.tool).work;
   r.specific_energy = r.chips.detached_volume > 0.0 ? work / r.chips.detached_volume : 0.0;
   return r;

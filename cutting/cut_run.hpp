@@ -54,9 +54,24 @@ struct CutResult {
   double mean_awake_fraction = 1.0;  ///< average over the run [-]
   double specific_energy = 0;        ///< tool work / detached rock volume [J/m^3]
   std::vector<std::pair<double, std::vector<std::string>>> snapshots;  ///< time, xdmf files
+  int checkpoints = 0;    ///< written by this invocation
+  bool restarted = false; ///< continued from a checkpoint
 };
 
-/// snapshot_base: path prefix for HDF5/XDMF states ("" for none).
-CutResult run_cut(const CutConfig& c, const std::string& snapshot_base);
+/// Where a run writes besides its result, and where it may resume from.
+struct CutRunFiles {
+  std::string snapshot_base;  ///< path prefix for HDF5/XDMF states ("" for none)
+  std::string checkpoint;     ///< HDF5 checkpoint written along the run ("" for none)
+  std::string restart;        ///< checkpoint to continue from ("" to start afresh)
+  std::string input_hash;     ///< of the case's inputs; a restart must match it
+};
+
+/// Runs the case; continued from files.restart, it ends with the same result, bit for bit, as
+/// a run that was never interrupted (same inputs and thread count). Throws io::InputError if
+/// the checkpoint is unreadable or from other inputs.
+CutResult run_cut(const CutConfig& c, const CutRunFiles& files);
+
+/// Checks, before anything is written, that files.restart is a checkpoint of these inputs.
+void check_restart(const CutConfig& c, const CutRunFiles& files);
 
 }  // namespace rockdem::cutting

@@ -30,7 +30,7 @@ kernel::TriangleMesh posed_mesh(const CutConfig& c) {
     case ToolKind::kDisc:
       return kernel::make_disc(c.tool.disc);
     case ToolKind::kStl: {
-      kernel::TriangleMesh m = io::read_stl(c.tool.stl_file, c.tool.stl_scale);
+      kernel::TriangleMesh m = c.tool.stl_mesh;
       Vec3 tip = m.vertices[0];
       for (const auto& v : m.vertices)
         if (v.z() < tip.z()) tip = v;
@@ -59,16 +59,7 @@ Vec3 tool_tip(const kernel::Tool& tool) {
 
 CutScene make_cut_scene(const CutConfig& c) {
   CutScene scene;
-  calibrate::SpecimenConfig s;
-  s.container.shape = calibrate::Shape::kBox;
-  s.container.width = c.block.length;
-  s.container.thickness = c.block.width;
-  s.container.height = c.block.height;
-  s.radius = c.rock.radius;
-  s.radius_ratio = c.rock.radius_ratio;
-  s.seed = c.block.seed;
-  s.bond_gap = c.rock.bond_gap;
-  scene.block = calibrate::build_specimen(s, c.source);
+  scene.block = calibrate::build_specimen(block_specimen_config(c), c.source);
   scene.mean_radius = scene.block.mean_radius;
   scene.solid_fraction = 1.0 - scene.block.report.porosity;
   const auto& packing = scene.block.packing;

@@ -55,7 +55,11 @@ ConfigNode ConfigNode::load_file(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  if (!in && !in.eof()) throw InputError(file + ": cannot read the file");
+  return load_text(buffer.str(), file);
+}
+
+ConfigNode ConfigNode::load_text(const std::string& text, const std::string& file) {
   if (text.find('\0') != std::string::npos)
     throw InputError(file + ": binary data where a YAML text file was expected");
   YAML::Node root;
@@ -127,6 +131,12 @@ ConfigNode ConfigNode::section(const std::string& key) const {
 
 void ConfigNode::allow_keys(std::initializer_list<const char*> keys) const {
   for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) {
+      const auto line = entry.first.Mark().line;
+      throw InputError(file_ + (line >= 0 ? ": line " + std::to_string(line + 1) : "") +
+                       ": a key under '" + (path_.empty() ? "the top level" : path_) +
+                       "' is a list or mapping; keys must be plain names");
+    }
     const std::string name = entry.first.as<std::string>();
     if (std::any_of(keys.begin(), keys.end(), [&](const char* k) { return name == k; })) continue;
     std::string best;

@@ -37,6 +37,8 @@ class ConfigNode {
 
   /// Loads a YAML file whose top level is a mapping; errors name the file and line.
   static ConfigNode load_file(const std::string& file);
+  /// Parses YAML text as if read from `file` (the name is only used in messages).
+  static ConfigNode load_text(const std::string& text, const std::string& file);
   /// Sets a dotted key to a YAML scalar (the command line's --set key=value).
   void set(const std::string& dotted_key, const std::string& value);
 

@@ -90,6 +90,11 @@ kernel::TriangleMesh read_stl(const std::string& path, double scale) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open the STL file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_stl(bytes, path, scale);
+}
+
+kernel::TriangleMesh parse_stl(const std::string& bytes, const std::string& path, double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) fail(path, "scale must be a finite number > 0");
   if (bytes.empty()) fail(path, "the STL file is empty");
   kernel::TriangleMesh m;
   std::uint32_t count = 0;

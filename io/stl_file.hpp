@@ -11,6 +11,8 @@ namespace rockdem::io {
 /// oriented (reorienting it outward if all its facets face in). Throws io::InputError naming
 /// the file (and the line for ASCII) on a truncated, empty, non-numeric or open mesh.
 kernel::TriangleMesh read_stl(const std::string& path, double scale);
+/// The same from the file's bytes in memory; `path` only names the source in messages.
+kernel::TriangleMesh parse_stl(const std::string& bytes, const std::string& path, double scale);
 
 /// Writes a binary STL (atomically), in metres times 1/scale.
 void write_stl(const std::string& path, const kernel::TriangleMesh& mesh, double scale);

@@ -113,7 +113,7 @@ Quantity parse_quantity(const std::string& text) {
   char* end = nullptr;
   const double number = std::strtod(begin, &end);
   if (end == begin) throw std::invalid_argument("'" + text + "' is not a number");
-  if (!std::isfinite(number)) throw std::invalid_argument("'" + text + "' is not finite");
+  if (!std::isfinite(number)) throw std::invalid_argument("'" + text + "' is not a finite number");
   std::string rest(end);
   while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.erase(0, 1);
   while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.pop_back();

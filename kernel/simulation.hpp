@@ -14,6 +14,7 @@
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/particles.hpp"
 #include "kernel/simulation_options.hpp"
+#include "kernel/state_visitor.hpp"
 #include "kernel/tool.hpp"
 #include "kernel/wall.hpp"
 
@@ -120,6 +121,10 @@ class Simulation {
   /// Mutable access for boundary conditions; call invalidate() after moving particles.
   Particles& particles() { return particles_; }
   void invalidate() { needs_rebuild_ = true; }
+  /// Saves or restores everything that evolves (kernel/simulation_state.cpp). Loading needs a
+  /// simulation built the same way (same spheres, bonds, walls and tools); it throws
+  /// StateMismatch naming what differs. A restored run continues bit for bit.
+  void visit_state(StateVisitor& v);
   Wall& wall(int k) { return walls_[k]; }
   const Wall& wall(int k) const { return walls_[k]; }
   int wall_count() const { return static_cast<int>(walls_.size()); }

@@ -36,7 +36,7 @@ void check_case(const std::string& name) {
   ASSERT_TRUE(entry.IsDefined()) << name << " missing in " << kReference;
   auto root = rockdem::test_support::reference_config(entry);
   const auto config = cutting::read_cut_config(root);
-  const auto result = cutting::run_cut(config, "");
+  const auto result = cutting::run_cut(config, {});
   // Whatever the reference says, a cut must push back on the tool, finitely, and break rock.
   const auto& f = result.passes.back().steady;
   ASSERT_TRUE(f.mean.allFinite());

@@ -1,4 +1,4 @@
-// Bad input ends with exit code 2, one message naming the file and key, and no output.
+// Command-line and --set errors; the file corpus is in test_bad_inputs.cpp.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,12 +14,6 @@ const char* kGood =
 specimen: {packing: random, shape: cylinder, diameter: 20 mm, height: 40 mm, radius: 0.7 mm}
 )";
 
-struct BadCase {
-  std::string name;
-  std::string yaml;
-  std::string fragment;  ///< must appear in the message
-};
-
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -27,44 +21,6 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }
 
 }  // namespace
-
-TEST(ConfigErrors, EachBadInputExitsTwoAndWritesNothing) {
-  const std::string g = kGood;
-  const std::vector<BadCase> cases = {
-      {"unknown_key", replace(g, "k_T:", "kT:"), "did you mean 'k_T'"},
-      {"unknown_section", g + "loadng: {strain_rate: 1}\n", "did you mean 'loading'"},
-      {"missing_key", replace(g, "R_n: 86 N, ", ""), "'material.R_n': is missing"},
-      {"missing_section", "specimen: {radius: 1 mm}\n", "'material'"},
-      {"wrong_unit", replace(g, "86 N,", "86 mm,"), "is a length (m), expected a force (N)"},
-      {"not_a_number", replace(g, "friction: 0.5", "friction: lots"), "'lots' is not a number"},
-      {"nan", replace(g, "friction: 0.5", "friction: .nan"), "not a finite number"},
-      {"negative_stiffness", replace(g, "5.4e6 N/m", "-5.4e6 N/m"),
-       "outside the allowed range (0, inf)"},
-      {"zero_density", replace(g, "2500 kg/m^3", "0 kg/m^3"), "'material.density'"},
-      {"radius_too_large", replace(g, "radius: 0.7 mm", "radius: 5 mm"), "fewer than 4 particles"},
-      {"too_many_particles", replace(g, "radius: 0.7 mm", "radius: 1 um"),
-       "more than this machine's memory"},
-      {"bad_shape", replace(g, "shape: cylinder", "shape: sphere"),
-       "not one of cylinder | disc | prism | box"},
-      {"missing_packing_file", replace(g, "packing: random", "packing: file, file: nowhere.txt"),
-       "not found"},
-      {"malformed_yaml", "material: {k_n: [1, \n", "malformed YAML"},
-      {"empty", "", "the file is empty"},
-      {"not_a_mapping", "- 1\n- 2\n", "must be a mapping"},
-  };
-  const auto dir = ts::scratch("config-errors");
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.name);
-    const auto config = dir / (c.name + ".yaml");
-    const auto output = dir / (c.name + "_out") / "result.yaml";
-    ts::write_text(config, c.yaml);
-    const auto r = ts::run_rockdem("ucs " + config.string() + " -o " + output.string());
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(config.string()), std::string::npos) << "message must name the file";
-    EXPECT_FALSE(std::filesystem::exists(output.parent_path())) << "nothing may be written";
-  }
-}
 
 TEST(ConfigErrors, MalformedPackingFileNamesFileAndLine) {
   const auto dir = ts::scratch("config-pack");

@@ -102,7 +102,7 @@ TEST(Lab, ResultFilesAreComplete) {
   const auto r = calibrate::run_ucs(config);
   const auto dir = ts::scratch("lab-files");
   const std::string path = (dir / "ucs.yaml").string();
-  calibrate::write_lab_result(path, config, r, {"<test>", 1, "test"});
+  calibrate::write_lab_result(path, config, r, {"<test>", 1, "test", {}});
   const YAML::Node y = YAML::LoadFile(path);
   for (const char* key :
        {"E", "nu", "sigma_c", "particles", "bonds", "steps", "dt", "wall_seconds", "files"})

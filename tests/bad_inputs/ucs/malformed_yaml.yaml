@@ -1,0 +1,1 @@
+material: {k_n: [1, 

@@ -1,0 +1,1 @@
+specimen: {radius: 1 mm}

@@ -1,0 +1,29 @@
+# Linear cutting test with a 17-inch constant-cross-section TBM disc cutter on a granite
+# calibrated first (data/targets/granite.yaml -> data/params/granite.yaml; the seed paper's
+# Herrenknecht granite is not characterised in its text, so a representative granite is used).
+# Two parallel passes at 60 mm spacing: the second cuts next to the first groove, as the
+# discs of a cutterhead do; its forces are the result and the CSM model's spacing is 60 mm.
+# Conditions are chosen, representative of linear cutting machine tests: 6 mm penetration,
+# 2 m/s (the test machines run at ~0.1-0.3 m/s; the forces of this rate-independent model do
+# not depend on it while inertia stays small, rho v^2 = 0.01 MPa << sigma_t). See README.md.
+rock:
+  params: ../../data/params/granite.yaml
+  radius: 2.5 mm
+block: {length: 120 mm, width: 125 mm, height: 30 mm, seed: 1, fixed_layer: 2}
+tool:
+  type: disc
+  diameter: 431.8 mm    # 17 inch
+  tip_width: 12.7 mm
+  edge_radius: 3 mm
+  flank_angle: 20 deg
+  hub_width: 60 mm
+  segments: 360
+  friction: 0.1         # steel ring on granite: low (lubricated by fines)
+motion:
+  type: rolling
+  rolling: tied         # rotation tied to travel (rolling without slip); 'free' integrates it
+  depth: 6 mm           # penetration
+  speed: 2 m/s
+  passes: 2
+  spacing: 60 mm
+output: {snapshots: 8, samples: 1000}

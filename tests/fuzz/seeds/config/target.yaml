@@ -1,0 +1,4 @@
+# The Sandvik laboratory sandstone of the seed paper (Rojek et al.): measured properties.
+rock: sandstone-sandvik
+target: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}
+density: 2500 kg/m^3

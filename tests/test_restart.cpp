@@ -1,0 +1,164 @@
+// Nothing lost: a cutting run continued from its HDF5 checkpoint ends exactly as a run that
+// was never interrupted, also after kill -9; a checkpoint of other inputs or a damaged one is
+// refused with exit code 2.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "cutting/cut_run.hpp"
+#include "io/config_node.hpp"
+#include "test_helpers.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rockdem;
+
+// Two short passes of a pick across a small block: a checkpoint every 4 of 40 force samples,
+// so checkpoints fall inside either pass.
+const char* kCase = R"(rock:
+  material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, density: 2500 kg/m^3}
+  calibrated_radius: 0.7 mm
+  radius: 2.5 mm
+block: {length: 60 mm, width: 70 mm, height: 30 mm, seed: 3, fixed_layer: 1}
+tool: {type: pick, cone_angle: 80 deg, tip_radius: 1 mm, insert_diameter: 16 mm, friction: 0.3}
+motion: {type: linear, depth: 5 mm, speed: 4 m/s, attack_angle: 50 deg, travel: 25 mm, passes: 2, spacing: 16 mm}
+output: {samples: 40, snapshots: 0, plot: false, checkpoint_samples: 4}
+)";
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void expect_same(const cutting::CutResult& a, const cutting::CutResult& b) {
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    SCOPED_TRACE("sample " + std::to_string(k));
+    EXPECT_EQ(a.samples[k].time, b.samples[k].time);
+    EXPECT_EQ(a.samples[k].mean, b.samples[k].mean);
+    EXPECT_EQ(a.samples[k].max, b.samples[k].max);
+    EXPECT_EQ(a.samples[k].moment, b.samples[k].moment);
+    EXPECT_EQ(a.samples[k].broken, b.samples[k].broken);
+  }
+  ASSERT_EQ(a.passes.size(), b.passes.size());
+  for (std::size_t k = 0; k < a.passes.size(); ++k) {
+    EXPECT_EQ(a.passes[k].steady.mean, b.passes[k].steady.mean);
+    EXPECT_EQ(a.passes[k].steady.std, b.passes[k].steady.std);
+    EXPECT_EQ(a.passes[k].work, b.passes[k].work);
+    EXPECT_EQ(a.passes[k].detached_volume, b.passes[k].detached_volume);
+  }
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.tensile, b.tensile);
+  EXPECT_EQ(a.shear, b.shear);
+  EXPECT_EQ(a.chips.chips.size(), b.chips.chips.size());
+  EXPECT_EQ(a.energy.kinetic, b.energy.kinetic);
+  EXPECT_EQ(a.energy.damping, b.energy.damping);
+  EXPECT_EQ(a.energy.boundary_work, b.energy.boundary_work);
+}
+
+cutting::CutConfig case_config(const fs::path& file) {
+  ts::write_text(file, kCase);
+  return cutting::read_cut_config(io::ConfigNode::load_file(file.string()));
+}
+
+}  // namespace
+
+TEST(Restart, CutContinuedFromItsCheckpointMatchesTheUninterruptedRun) {
+  const auto dir = ts::scratch("restart-inprocess");
+  const auto config = case_config(dir / "case.yaml");
+  cutting::CutRunFiles files;
+  files.checkpoint = (dir / "checkpoint.h5").string();
+  files.input_hash = "same";
+  const auto whole = cutting::run_cut(config, files);
+  EXPECT_GE(whole.checkpoints, 5);  // every 4 samples
+  ASSERT_TRUE(fs::exists(files.checkpoint));
+  files.restart = files.checkpoint;  // the last one: late in the second pass
+  files.checkpoint = (dir / "again.h5").string();
+  const auto continued = cutting::run_cut(config, files);
+  EXPECT_TRUE(continued.restarted);
+  expect_same(whole, continued);
+
+  files.input_hash = "other";
+  EXPECT_THROW(cutting::check_restart(config, files), io::InputError);
+}
+
+TEST(Restart, CutKilledWithSigkillAndRestartedWritesTheSameForces) {
+  const auto dir = ts::scratch("restart-kill");
+  ts::write_text(dir / "case.yaml", kCase);
+  const std::string config = (dir / "case.yaml").string();
+  const auto whole = ts::run_rockdem("cut " + config + " -o " + (dir / "a" / "r.yaml").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_FALSE(fs::exists(dir / "a" / "r_checkpoint.h5")) << "a finished run removes it";
+
+  // Start the same run, kill it hard right after its first checkpoint, then restart it.
+  const std::string out = (dir / "b" / "r.yaml").string();
+  const fs::path checkpoint = dir / "b" / "r_checkpoint.h5";
+  const std::string binary = ROCKDEM_BINARY;
+  std::vector<std::string> args{binary, "cut", config, "-o", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
+  ASSERT_TRUE(fs::exists(checkpoint));
+  EXPECT_FALSE(fs::exists(out)) << "a killed run leaves no result";
+
+  const auto resumed =
+      ts::run_rockdem("cut " + config + " -o " + out + " --restart " + checkpoint.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_bytes(dir / "a" / "r_forces.csv"), read_bytes(dir / "b" / "r_forces.csv"));
+  EXPECT_EQ(read_bytes(dir / "a" / "r_chips.csv"), read_bytes(dir / "b" / "r_chips.csv"));
+}
+
+TEST(Restart, DamagedOrForeignCheckpointsExitTwoAndWriteNothing) {
+  const auto dir = ts::scratch("restart-bad");
+  ts::write_text(dir / "case.yaml", kCase);
+  const std::string config = (dir / "case.yaml").string();
+  // A real checkpoint: in-process, for the same inputs the command line computes.
+  auto c = case_config(dir / "case.yaml");
+  c.motion.tracks.resize(1);
+  cutting::CutRunFiles files;
+  files.checkpoint = (dir / "real.h5").string();
+  c.output.checkpoint_samples = 2;
+  cutting::run_cut(c, files);  // the tracks differ, so its hash and passes are foreign
+  const std::string real = read_bytes(dir / "real.h5");
+  ts::write_text(dir / "truncated.h5", real.substr(0, real.size() / 2));
+  ts::write_text(dir / "text.h5", "not a checkpoint\n");
+  ts::write_text(dir / "empty.h5", "");
+  const struct {
+    const char* file;
+    const char* fragment;
+  } cases[] = {
+      {"real.h5", "checkpoint was written for other inputs"},
+      {"truncated.h5", "checkpoint"},
+      {"text.h5", "not an HDF5 file"},
+      {"empty.h5", "not an HDF5 file"},
+      {"missing.h5", "no such checkpoint file"},
+  };
+  for (const auto& k : cases) {
+    SCOPED_TRACE(k.file);
+    const auto r = ts::run_rockdem("cut " + config + " -o " + (dir / "out" / "r.yaml").string() +
+                                   " --restart " + (dir / k.file).string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(k.fragment), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(k.file), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
