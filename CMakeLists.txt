@@ -151,7 +151,8 @@ add_executable(rockdem_tests
   tests/test_case_cutting.cpp
   tests/test_fuzz_regressions.cpp
   tests/test_bad_inputs.cpp
-  tests/test_restart.cpp)
+  tests/test_restart.cpp
+  tests/test_resume.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_fuzz_inputs GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -33,6 +33,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.radius_ratio = t.radius_ratio;
   s.density = t.density;
   o.fit_seeds = t.seeds;
+  o.verify_seeds = t.verification_seeds;
   return o;
 }
 

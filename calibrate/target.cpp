@@ -1,12 +1,14 @@
 #include "calibrate/target.hpp"
 
+#include <algorithm>
+
 namespace rockdem::calibrate {
 
 CalibrationTarget read_target(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
-                   "tolerance", "seeds"});
+                   "tolerance", "seeds", "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -33,6 +35,13 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.seeds.clear();
   for (long s : root.integer_list("seeds", 0, 1L << 40, {1, 2, 3}))
     t.seeds.push_back(static_cast<std::uint64_t>(s));
+  t.verification_seeds.clear();
+  for (long s : root.integer_list("verification_seeds", 0, 1L << 40, {1001, 1002, 1003})) {
+    if (std::find(t.seeds.begin(), t.seeds.end(), static_cast<std::uint64_t>(s)) != t.seeds.end())
+      root.fail("verification_seeds", "seed " + std::to_string(s) +
+                                          " is also a fitting seed; verification needs fresh packings");
+    t.verification_seeds.push_back(static_cast<std::uint64_t>(s));
+  }
   return t;
 }
 

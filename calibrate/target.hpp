@@ -32,6 +32,8 @@ struct CalibrationTarget {
   double friction = 0.5;      ///< sphere-sphere friction after debonding [-]
   TargetTolerance tolerance;
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
+  /// Fresh packings the result is verified on (never one of `seeds`).
+  std::vector<std::uint64_t> verification_seeds{1001, 1002, 1003};
 };
 
 /// Reads and validates TARGET.yaml; throws io::InputError naming file, key and range.

@@ -1,10 +1,15 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>  // environ
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "calibrate/lab_config.hpp"
 #include "io/config_node.hpp"
@@ -41,6 +46,17 @@ inline CommandResult run_rockdem(const std::string& args) {
   while (pipe && std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
   const int status = pipe ? pclose(pipe) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// Starts the rockdem binary without waiting (for kill -9 tests); returns its process id.
+inline pid_t spawn_rockdem(std::vector<std::string> args) {
+  args.insert(args.begin(), ROCKDEM_BINARY);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, ROCKDEM_BINARY, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
 }
 
 }  // namespace rockdem::test_support

@@ -3,8 +3,6 @@
 // refused with exit code 2.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <filesystem>
@@ -15,8 +13,6 @@
 #include "cutting/cut_run.hpp"
 #include "io/config_node.hpp"
 #include "test_helpers.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -103,13 +99,8 @@ TEST(Restart, CutKilledWithSigkillAndRestartedWritesTheSameForces) {
   // Start the same run, kill it hard right after its first checkpoint, then restart it.
   const std::string out = (dir / "b" / "r.yaml").string();
   const fs::path checkpoint = dir / "b" / "r_checkpoint.h5";
-  const std::string binary = ROCKDEM_BINARY;
-  std::vector<std::string> args{binary, "cut", config, "-o", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = ts::spawn_rockdem({"cut", config, "-o", out});
+  ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
