@@ -31,8 +31,10 @@ set(ROCKDEM_WARNINGS -Wall -Wextra)
 option(ROCKDEM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKDEM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(ROCKDEM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+  # The null, alignment, vptr and object-size checks guard every `this`, so the inliner
+  # refused Eigen's small helpers and the suite ran 10x slower; ASan still catches bad pointers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment,vptr,object-size
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ROCKDEM_FUZZ)
@@ -160,5 +162,13 @@ target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOU
 add_dependencies(rockdem_tests rockdem)
 include(GoogleTest)
 # ctest runs tests side by side (-j): one OpenMP thread each avoids oversubscribing the cores.
-gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-                     "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache;OMP_NUM_THREADS=1")
+set(ROCKDEM_TEST_ENVIRONMENT "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache;OMP_NUM_THREADS=1")
+if(ROCKDEM_SANITIZE)
+  # Short allocation stack traces, no fill and a small quarantine: the kernel allocates per step
+  # and ASan's defaults made that the bottleneck. Leak checking stays on.
+  list(APPEND ROCKDEM_TEST_ENVIRONMENT
+       "ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16"
+       "UBSAN_OPTIONS=print_stacktrace=1")
+endif()
+gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
+                     "${ROCKDEM_TEST_ENVIRONMENT}")

@@ -2,7 +2,10 @@
 BUILD ?= build
 JOBS ?= 2
 
-.PHONY: deps configure build build-app run case-paper test bench format clean
+SAN_BUILD ?= build-san
+FUZZ_SECONDS ?= 60
+
+.PHONY: deps configure build build-app run case-paper test sanitize fuzz bench format clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -27,6 +30,20 @@ case-paper: build-app
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
+# (a separate build folder); any report fails the test that triggered it.
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DROCKDEM_SANITIZE=ON -DROCKDEM_FUZZ=ON > /dev/null
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Bounded libFuzzer runs of the config, packing and STL readers (FUZZ_SECONDS each), from the
+# seeds in tests/fuzz/seeds; a crash leaves its input in $(SAN_BUILD)/fuzz-<target>-crash-*
+# (copy it to tests/fuzz/regressions/<target>/ once fixed).
+fuzz: sanitize
+	bash scripts/fuzz.sh $(SAN_BUILD) $(FUZZ_SECONDS)
+
 bench: build-app
 	$(BUILD)/rockdem bench --threads 1
 	$(BUILD)/rockdem bench --threads 2
@@ -35,4 +52,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) results
+	rm -rf $(BUILD) $(SAN_BUILD) results

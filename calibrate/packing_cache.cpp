@@ -1,5 +1,6 @@
 #include <H5Cpp.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +26,9 @@ std::string cache_key(const Container& c, const RandomPackingOptions& o) {
   return s.str();
 }
 
+// A cache file is rockdem's own, not user input: one that is unreadable, from another
+// generator version or inconsistent inside (a damaged disk, a killed writer of an older
+// version) is reported and regenerated, never trusted.
 bool load(const std::string& file, const std::string& key, Packing* p, PackingReport* report) {
   try {
     H5::Exception::dontPrint();
@@ -34,17 +38,29 @@ bool load(const std::string& file, const std::string& key, Packing* p, PackingRe
     a.read(a.getStrType(), stored);
     if (stored != key) return false;
     H5::DataSet pos = f.openDataSet("position"), rad = f.openDataSet("radius");
-    hsize_t dims[2];
+    hsize_t dims[2] = {0, 0}, n[1] = {0}, three[1] = {0};
+    const H5::Attribute stats_attribute = f.openAttribute("stats");
+    if (pos.getSpace().getSimpleExtentNdims() != 2 || rad.getSpace().getSimpleExtentNdims() != 1 ||
+        stats_attribute.getSpace().getSimpleExtentNdims() != 1)
+      return false;
     pos.getSpace().getSimpleExtentDims(dims);
+    rad.getSpace().getSimpleExtentDims(n);
+    stats_attribute.getSpace().getSimpleExtentDims(three);
+    if (dims[1] != 3 || n[0] != dims[0] || three[0] != 3 || dims[0] < 2 ||
+        dims[0] * 4 * sizeof(double) > std::filesystem::file_size(file))
+      return false;
     std::vector<double> flat(dims[0] * 3);
     p->radius.resize(dims[0]);
     pos.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
     rad.read(p->radius.data(), H5::PredType::NATIVE_DOUBLE);
     p->position.resize(dims[0]);
-    for (hsize_t i = 0; i < dims[0]; ++i)
+    for (hsize_t i = 0; i < dims[0]; ++i) {
       p->position[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+      if (!p->position[i].allFinite() || !(p->radius[i] > 0.0) || !std::isfinite(p->radius[i]))
+        return false;
+    }
     double stats[3];
-    f.openAttribute("stats").read(H5::PredType::NATIVE_DOUBLE, stats);
+    stats_attribute.read(H5::PredType::NATIVE_DOUBLE, stats);
     report->porosity = stats[0];
     report->mean_overlap = stats[1];
     report->max_overlap = stats[2];
@@ -92,9 +108,13 @@ Packing cached_random_packing(const Container& c, const RandomPackingOptions& o,
   const std::string file = packing_cache_folder() + "/packing-" + io::fnv1a_hex(key) + ".h5";
   Packing p;
   PackingReport local;
-  if (std::filesystem::exists(file) && load(file, key, &p, &local)) {
+  const bool present = std::filesystem::exists(file);
+  if (present && load(file, key, &p, &local)) {
     local.from_cache = true;
   } else {
+    if (present)
+      std::fprintf(stderr, "rockdem: warning: %s: unreadable or damaged packing cache; "
+                           "regenerating it\n", file.c_str());
     p = generate_random_packing(c, o, &local);
     try {
       std::filesystem::create_directories(packing_cache_folder());

@@ -203,7 +203,11 @@ Packing generate_random_packing(const Container& c, const RandomPackingOptions& 
   p.position.resize(n);
   for (auto& r : p.radius) r = r_min + (r_max - r_min) * rng.uniform();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 u(rng.uniform(), rng.uniform(), rng.uniform());
+    // Drawn one by one: the order of a call's arguments is unspecified (g++ went right to left,
+    // clang++ left to right, and their packings differed). This is g++'s order, so packings,
+    // references and shipped parameter files made with it stay valid.
+    const double uz = rng.uniform(), uy = rng.uniform(), ux = rng.uniform();
+    const Vec3 u(ux, uy, uz);
     p.position[i] = c.point_inside(u, p.radius[i]);
   }
   OverlapEnergy energy{c, p.radius, {}, {}, 0.3 * r_min};

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake git pkg-config libeigen3-dev libyaml-cpp-dev libhdf5-dev
   libnlopt-cxx-dev libnlopt-dev libceres-dev libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox clang-format)
+  gnuplot-nox clang-format clang libclang-rt-14-dev libomp-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,3 +1,4 @@
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -83,6 +84,45 @@ TEST(Packing, CacheReusesAndScales) {
   EXPECT_TRUE(small.report.from_cache);
   ASSERT_EQ(big.packing.size(), small.packing.size());
   EXPECT_NEAR(big.packing.radius[7], 2.0 * small.packing.radius[7], 1e-15);
+}
+
+TEST(Packing, DamagedCacheFilesAreRegeneratedNotTrusted) {
+  const auto dir = ts::scratch("cache-damaged");
+  setenv("ROCKDEM_CACHE", dir.c_str(), 1);
+  RandomPackingOptions o;
+  PackingReport report;
+  const Packing original = cached_random_packing(cylinder(10.0), o, &report);
+  const std::string file = report.cache_file;
+  const auto bytes = std::filesystem::file_size(file);
+  std::string key;
+  {
+    H5::H5File f(file, H5F_ACC_RDONLY);
+    H5::Attribute a = f.openAttribute("key");
+    a.read(a.getStrType(), key);
+  }
+  auto regenerated = [&] {
+    PackingReport r;
+    const Packing p = cached_random_packing(cylinder(10.0), o, &r);
+    EXPECT_FALSE(r.from_cache);
+    EXPECT_EQ(p.position, original.position);
+  };
+  std::filesystem::resize_file(file, bytes / 2);  // a torn file
+  regenerated();
+  {  // the right key over inconsistent arrays: more radii than positions
+    H5::H5File f(file, H5F_ACC_TRUNC);
+    H5::StrType type(H5::PredType::C_S1, key.size() + 1);
+    f.createAttribute("key", type, H5::DataSpace(H5S_SCALAR)).write(type, key.c_str());
+    const hsize_t three[1] = {3}, dims[2] = {2, 3}, n[1] = {1000};
+    const double stats[3] = {0, 0, 0};
+    f.createAttribute("stats", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, three))
+        .write(H5::PredType::NATIVE_DOUBLE, stats);
+    const std::vector<double> xyz(6, 0.5), r(1000, 1.0);
+    f.createDataSet("position", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims))
+        .write(xyz.data(), H5::PredType::NATIVE_DOUBLE);
+    f.createDataSet("radius", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, n))
+        .write(r.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  regenerated();
 }
 
 TEST(Packing, SimpleCubicFillsThePrism) {
