@@ -113,8 +113,10 @@ Packing cached_random_packing(const Container& c, const RandomPackingOptions& o,
     local.from_cache = true;
   } else {
     if (present)
-      std::fprintf(stderr, "rockdem: warning: %s: unreadable or damaged packing cache; "
-                           "regenerating it\n", file.c_str());
+      std::fprintf(stderr,
+                   "rockdem: warning: %s: unreadable or damaged packing cache; "
+                   "regenerating it\n",
+                   file.c_str());
     p = generate_random_packing(c, o, &local);
     try {
       std::filesystem::create_directories(packing_cache_folder());

@@ -1,13 +1,12 @@
 #include "calibrate/params_file.hpp"
 
-#include "calibrate/lab_report.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 
+#include "calibrate/lab_report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/timestamp.hpp"
 
@@ -204,7 +203,8 @@ ParamsFile read_params(const io::ConfigNode& root) {
   root.section("damping").allow_keys({"local", "viscous"});
   root.section("time_step").allow_keys({"safety"});
   const io::ConfigNode l = root.section("loading");
-  l.allow_keys({"dimensionless_rate", "ucs_strain_rate", "brazilian_strain_rate", "approach_factor"});
+  l.allow_keys(
+      {"dimensionless_rate", "ucs_strain_rate", "brazilian_strain_rate", "approach_factor"});
   s.dimensionless_rate =
       l.number("dimensionless_rate", Range::open(0.0, 1.0), s.dimensionless_rate);
   s.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), s.approach_factor);

@@ -77,7 +77,8 @@ VerificationResult run_verification(const CalibrationSetup& s, const MicroParame
   if (!output_stem.empty()) {
     ucs_config.output.plot = disc_config.output.plot = true;
     write_lab_result(output_stem + "_ucs.yaml", ucs_config, ucs, {"<calibration>", 1, "", {}});
-    write_lab_result(output_stem + "_brazilian.yaml", disc_config, disc, {"<calibration>", 1, "", {}});
+    write_lab_result(output_stem + "_brazilian.yaml", disc_config, disc,
+                     {"<calibration>", 1, "", {}});
   }
   out = {ucs.E,
          ucs.nu,

@@ -38,8 +38,9 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.verification_seeds.clear();
   for (long s : root.integer_list("verification_seeds", 0, 1L << 40, {1001, 1002, 1003})) {
     if (std::find(t.seeds.begin(), t.seeds.end(), static_cast<std::uint64_t>(s)) != t.seeds.end())
-      root.fail("verification_seeds", "seed " + std::to_string(s) +
-                                          " is also a fitting seed; verification needs fresh packings");
+      root.fail("verification_seeds",
+                "seed " + std::to_string(s) +
+                    " is also a fitting seed; verification needs fresh packings");
     t.verification_seeds.push_back(static_cast<std::uint64_t>(s));
   }
   return t;

@@ -43,11 +43,11 @@ struct ToolConfig {
   ToolKind kind = ToolKind::kPick;
   kernel::PickShape pick;
   kernel::DiscShape disc;
-  std::string stl_file;     ///< kStl: surface mesh; its tip (lowest point) leads the cut
-  double stl_scale = 1e-3;  ///< kStl: metres per file unit [m]
+  std::string stl_file;           ///< kStl: surface mesh; its tip (lowest point) leads the cut
+  double stl_scale = 1e-3;        ///< kStl: metres per file unit [m]
   kernel::TriangleMesh stl_mesh;  ///< kStl: the file's mesh, read and checked with the config [m]
-  double friction = 0.3;    ///< tool-rock Coulomb coefficient [-]
-  double stiffness = 0;     ///< tool-sphere normal stiffness [N/m]; default the rock's k_n
+  double friction = 0.3;          ///< tool-rock Coulomb coefficient [-]
+  double stiffness = 0;           ///< tool-sphere normal stiffness [N/m]; default the rock's k_n
 };
 
 struct MotionConfig {

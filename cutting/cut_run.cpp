@@ -115,8 +115,8 @@ void visit_samples(kernel::StateVisitor& v, std::vector<ForceSample>& samples) {
   v.array("mean", mean), v.array("max", max), v.array("moment", moment);
   if (!v.loading()) return;
   const std::size_t n = pass.size();
-  for (std::size_t m : {touching.size(), broken.size(), time.size(), travel.size(),
-                        asleep.size(), mean.size(), max.size(), moment.size()})
+  for (std::size_t m : {touching.size(), broken.size(), time.size(), travel.size(), asleep.size(),
+                        mean.size(), max.size(), moment.size()})
     if (m != n) throw kernel::StateMismatch("force-sample arrays of different lengths");
   samples.assign(n, {});
   for (std::size_t k = 0; k < n; ++k) {
@@ -163,7 +163,6 @@ void visit_run(kernel::StateVisitor& v, RunState& s) {
                       s.step < 0 || s.step > s.pass_steps[s.pass]))
     throw kernel::StateMismatch("the run's position is outside its passes");
 }
-
 
 // Saves the run and the kernel together, atomically.
 void save_checkpoint(const std::string& path, RunState& state, kernel::Simulation& sim) {
@@ -304,8 +303,8 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
                     1e-3 * sample.mean.y(), sample.broken, 100.0 * sample.asleep, st.done,
                     st.total_steps);
       progress.update(line);
-      const bool by_count = c.output.checkpoint_samples > 0 &&
-                            st.samples.size() % c.output.checkpoint_samples == 0;
+      const bool by_count =
+          c.output.checkpoint_samples > 0 && st.samples.size() % c.output.checkpoint_samples == 0;
       const bool by_clock = c.output.checkpoint_interval > 0.0 &&
                             seconds_since(last_checkpoint) >= c.output.checkpoint_interval;
       if (!files.checkpoint.empty() && st.step < n && (by_count || by_clock)) {

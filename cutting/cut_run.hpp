@@ -54,8 +54,8 @@ struct CutResult {
   double mean_awake_fraction = 1.0;  ///< average over the run [-]
   double specific_energy = 0;        ///< tool work / detached rock volume [J/m^3]
   std::vector<std::pair<double, std::vector<std::string>>> snapshots;  ///< time, xdmf files
-  int checkpoints = 0;    ///< written by this invocation
-  bool restarted = false; ///< continued from a checkpoint
+  int checkpoints = 0;     ///< written by this invocation
+  bool restarted = false;  ///< continued from a checkpoint
 };
 
 /// Where a run writes besides its result, and where it may resume from.

@@ -37,9 +37,13 @@ class Writer final : public Hdf5Visitor {
  public:
   using Hdf5Visitor::Hdf5Visitor;
   bool loading() const override { return false; }
-  void value(const char* name, double& v) override { put(name, &v, 1, 1, H5::PredType::NATIVE_DOUBLE); }
+  void value(const char* name, double& v) override {
+    put(name, &v, 1, 1, H5::PredType::NATIVE_DOUBLE);
+  }
   void value(const char* name, long& v) override { put(name, &v, 1, 1, H5::PredType::NATIVE_LONG); }
-  void value(const char* name, Vec3& v) override { put(name, v.data(), 1, 3, H5::PredType::NATIVE_DOUBLE); }
+  void value(const char* name, Vec3& v) override {
+    put(name, v.data(), 1, 3, H5::PredType::NATIVE_DOUBLE);
+  }
   void array(const char* name, std::vector<double>& v) override {
     put(name, v.data(), v.size(), 1, H5::PredType::NATIVE_DOUBLE);
   }
@@ -56,8 +60,7 @@ class Writer final : public Hdf5Visitor {
     put(name, v.empty() ? nullptr : v[0].data(), v.size(), 3, H5::PredType::NATIVE_DOUBLE);
   }
   void array(const char* name, std::vector<Eigen::Quaterniond>& v) override {
-    put(name, v.empty() ? nullptr : v[0].coeffs().data(), v.size(), 4,
-        H5::PredType::NATIVE_DOUBLE);
+    put(name, v.empty() ? nullptr : v[0].coeffs().data(), v.size(), 4, H5::PredType::NATIVE_DOUBLE);
   }
   void text(const char* name, std::string& v) override {
     put(name, v.data(), v.size(), 1, H5::PredType::NATIVE_CHAR);
@@ -98,17 +101,16 @@ class Reader final : public Hdf5Visitor {
 
  private:
   // Opens a dataset and checks its type class and shape; returns its number of rows.
-  H5::DataSet open(const char* name, std::size_t columns, H5T_class_t type_class,
-                   hsize_t* rows) {
-    if (!file_.nameExists(at(name)))
-      throw kernel::StateMismatch("'" + at(name) + "' is missing");
+  H5::DataSet open(const char* name, std::size_t columns, H5T_class_t type_class, hsize_t* rows) {
+    if (!file_.nameExists(at(name))) throw kernel::StateMismatch("'" + at(name) + "' is missing");
     H5::DataSet set = file_.openDataSet(at(name));
     if (set.getTypeClass() != type_class)
       throw kernel::StateMismatch("'" + at(name) + "' has the wrong number type");
     const H5::DataSpace space = set.getSpace();
     const int rank = space.getSimpleExtentNdims();
     hsize_t dims[2] = {0, 1};
-    if (rank != (columns > 1 ? 2 : 1)) throw kernel::StateMismatch("'" + at(name) + "' has the wrong shape");
+    if (rank != (columns > 1 ? 2 : 1))
+      throw kernel::StateMismatch("'" + at(name) + "' has the wrong shape");
     space.getSimpleExtentDims(dims);
     if (dims[1] != columns) throw kernel::StateMismatch("'" + at(name) + "' has the wrong shape");
     if (dims[0] * columns > bytes_)  // a corrupt size would otherwise allocate without bound
@@ -132,11 +134,16 @@ class Reader final : public Hdf5Visitor {
   }
   template <class T>
   static const H5::PredType& native() {
-    if constexpr (std::is_same_v<T, long>) return H5::PredType::NATIVE_LONG;
-    else if constexpr (std::is_same_v<T, int>) return H5::PredType::NATIVE_INT;
-    else if constexpr (std::is_same_v<T, unsigned char>) return H5::PredType::NATIVE_UCHAR;
-    else if constexpr (std::is_same_v<T, char>) return H5::PredType::NATIVE_CHAR;
-    else return H5::PredType::NATIVE_DOUBLE;  // double, Vec3, quaternion coefficients
+    if constexpr (std::is_same_v<T, long>)
+      return H5::PredType::NATIVE_LONG;
+    else if constexpr (std::is_same_v<T, int>)
+      return H5::PredType::NATIVE_INT;
+    else if constexpr (std::is_same_v<T, unsigned char>)
+      return H5::PredType::NATIVE_UCHAR;
+    else if constexpr (std::is_same_v<T, char>)
+      return H5::PredType::NATIVE_CHAR;
+    else
+      return H5::PredType::NATIVE_DOUBLE;  // double, Vec3, quaternion coefficients
   }
   std::uintmax_t bytes_;
 };
@@ -161,7 +168,8 @@ void read_checkpoint(const std::string& path, const StateFunction& visit) {
   const auto bytes = std::filesystem::file_size(path);
   try {
     H5::Exception::dontPrint();
-    if (!H5::H5File::isHdf5(path)) throw InputError(path + ": not an HDF5 file (a rockdem checkpoint is one)");
+    if (!H5::H5File::isHdf5(path))
+      throw InputError(path + ": not an HDF5 file (a rockdem checkpoint is one)");
     H5::H5File file(path, H5F_ACC_RDONLY);
     Reader r(file, bytes);
     std::string format;

@@ -1,9 +1,8 @@
 #pragma once
-#include <yaml-cpp/yaml.h>
-
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>  // environ
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>

@@ -43,7 +43,8 @@ std::string comparable(const fs::path& p) {
     if (line.find("date:") == std::string::npos && line.find("wall_seconds") == std::string::npos &&
         line.find("simulated_now") == std::string::npos &&
         line.find("read_from_journal") == std::string::npos &&
-        line.find("dem_seconds") == std::string::npos && line.find("command:") == std::string::npos &&
+        line.find("dem_seconds") == std::string::npos &&
+        line.find("command:") == std::string::npos &&
         line.find("input_hash") == std::string::npos && line.find(".yaml:") == std::string::npos)
       kept << line << "\n";
   return kept.str();
@@ -74,7 +75,8 @@ TEST(Resume, CalibrationKilledAtSeveralPointsEndsWithTheSameParameterFile) {
   const auto dir = ts::scratch("resume-kill");
   ts::write_text(dir / "target.yaml", kTarget);
   const std::string target = (dir / "target.yaml").string();
-  const auto whole = ts::run_rockdem("calibrate " + target + " -o " + (dir / "a" / "p.yaml").string());
+  const auto whole =
+      ts::run_rockdem("calibrate " + target + " -o " + (dir / "a" / "p.yaml").string());
   ASSERT_TRUE(whole.exit_code == 0 || whole.exit_code == 3) << whole.output;
   const long total = lines_in(dir / "a" / "p.yaml.journal");
   ASSERT_GE(total, 5);
