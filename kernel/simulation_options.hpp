@@ -38,9 +38,11 @@ struct SimulationOptions {
   /// Rebuild the neighbour lists every step instead of only once something has moved half
   /// the skin: for benchmarks measuring what the skin saves; results do not change.
   bool always_rebuild = false;
-  /// Loops over fewer items than this run on one thread: a parallel region costs microseconds,
-  /// more than a few thousand pair updates. Results do not depend on it.
-  long parallel_threshold = 4096;
+  /// Loops over fewer items than this run on one thread: a parallel region costs a few
+  /// microseconds, the work of a few hundred sphere updates. 1,024 measured 1.4x faster than
+  /// 4,096 on a 3,900-sphere cutting block and no slower than 256 (docs/performance.md).
+  /// Results do not depend on it.
+  long parallel_threshold = 1024;
   /// Particles outside this box signal an instability [m]; an empty box disables the check.
   Eigen::AlignedBox3d domain;
   /// If true, a sphere leaving the domain is a fragment thrown off the specimen: it is frozen
