@@ -443,13 +443,16 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
                     "; a wider packing radius ratio or a different friction changes that range";
   else
     o_.suggestion =
-        "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t "
-        "near 4-5 in this model; none of its opt-in options lifts that cap (measured in "
-        "docs/calibration.md: material.rolling_friction, material.bond_shear_friction, a wider "
-        "specimen.bond_gap all stay below 5; nor did two experiments: grains of ~30 spheres "
-        "with 10x or unbreakable inner bonds, 5.4, and 40-60 % of the bonds left out, 3.1-4.2). "
-        "What is missing is what the literature adds for this: rigid clumps, polyhedral "
-        "grains or flat-joint contacts, none implemented in this version";
+        "bonded spheres fail in local tension under compression (every bond broken before "
+        "the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; "
+        "none of its opt-in options lifts that cap (docs/calibration.md: "
+        "material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, "
+        "up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with "
+        "stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like "
+        "and partly slit interfaces, bonds left out: 3.1-5.4). What the literature uses to "
+        "reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) "
+        "or full flat joints with gapped elements (Potyondy 2012), not implemented in this "
+        "version";
 }
 
 void Driver::finish_verification() {

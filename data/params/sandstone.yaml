@@ -52,21 +52,24 @@ unreachable:
     - "sigma_t: 14.38 MPa achievable against 12 MPa (+19.8 %, tolerance 3.0 %)"
     - "sigma_c/sigma_t: at most 5.38 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 10.58"
   closest_point: "the material above: the weighted least-squares compromise"
-  model_option: "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (measured in docs/calibration.md: material.rolling_friction, material.bond_shear_friction, a wider specimen.bond_gap all stay below 5; nor did two experiments: grains of ~30 spheres with 10x or unbreakable inner bonds, 5.4, and 40-60 % of the bonds left out, 3.1-4.2). What is missing is what the literature adds for this: rigid clumps, polyhedral grains or flat-joint contacts, none implemented in this version"
+  model_option: "bonded spheres fail in local tension under compression (every bond broken before the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (docs/calibration.md: material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like and partly slit interfaces, bonds left out: 3.1-5.4). What the literature uses to reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) or full flat joints with gapped elements (Potyondy 2012), not implemented in this version"
 cost:
   elastic_probes: 12  # small-strain UCS, unbreakable bonds
   strength_probes: 9  # UCS + Brazilian to just past the peak
   verification_runs: 3  # full UCS + Brazilian
   full_runs: 12
   laboratory_tests: 36  # UCS and Brazilian tests used, journaled ones included
-  simulated_now: 12  # of those, simulated by this invocation
-  read_from_journal: 18
-  dem_seconds: 814.34171214499986  # single-thread DEM time of all those tests
-  wall_seconds: 246.47314185900001  # this invocation
+  simulated_now: 36  # of those, simulated by this invocation
+  read_from_journal: 0
+  dem_seconds: 801.11212567799998  # single-thread DEM time of all those tests
+  wall_seconds: 509.64645530299998  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 0778e30
-  date: 2026-12-14T05:32:57Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:10:46Z
   target_file: data/targets/sandstone.yaml
-  command: build/rockdem calibrate data/targets/sandstone.yaml -o data/params/sandstone.yaml --threads 2
+  command: build/rockdem calibrate data/targets/sandstone.yaml -o /tmp/regen/sandstone.yaml --threads 2
+  inputs:
+    data/targets/sandstone.yaml: 4ade85209351f9f6
+  input_hash: 64dda662951a0325  # FNV-1a 64 of the input files and the command line

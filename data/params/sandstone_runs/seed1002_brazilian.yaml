@@ -13,9 +13,9 @@ broken_bonds: {tensile: 498, shear: 0}
 steps: 41077
 dt: 1.908172914e-07  # s
 dt_critical: 2.120192126e-07  # s
-wall_seconds: 9.966287112
-setup_seconds: 0.003093911
-particle_steps_per_second: 4962400.485
+wall_seconds: 7.88392856
+setup_seconds: 0.004251382
+particle_steps_per_second: 6273104.535
 neighbour_rebuilds: 3
 stop_reason: post_peak
 energy: {boundary_work: 6.332769518, initial: 0, kinetic: 0.007261094502, bonds: 2.779987811, contacts: 0.5273520472, damping: 2.21623403, friction: 0.04384795381, broken_bonds: 0.7611224782, balance_error: 0.000479394874}  # J; balance_error: (sum - work) / work
@@ -43,6 +43,9 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 0778e30
-  date: 2026-12-14T05:32:11Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:09:51Z
   command: ""
+  inputs:
+    {}
+  input_hash: 14650fb0739d0383  # FNV-1a 64 of the input files and the command line
