@@ -52,7 +52,7 @@ unreachable:
     - "sigma_t: 12.06 MPa achievable against 10 MPa (+20.6 %, tolerance 3.0 %)"
     - "sigma_c/sigma_t: at most 5.65 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 15.00"
   closest_point: "the material above: the weighted least-squares compromise"
-  model_option: "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (measured in docs/calibration.md: material.rolling_friction, material.bond_shear_friction, a wider specimen.bond_gap all stay below 5; nor did two experiments: grains of ~30 spheres with 10x or unbreakable inner bonds, 5.4, and 40-60 % of the bonds left out, 3.1-4.2). What is missing is what the literature adds for this: rigid clumps, polyhedral grains or flat-joint contacts, none implemented in this version"
+  model_option: "bonded spheres fail in local tension under compression (every bond broken before the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (docs/calibration.md: material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like and partly slit interfaces, bonds left out: 3.1-5.4). What the literature uses to reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) or full flat joints with gapped elements (Potyondy 2012), not implemented in this version"
 cost:
   elastic_probes: 15  # small-strain UCS, unbreakable bonds
   strength_probes: 9  # UCS + Brazilian to just past the peak
@@ -61,12 +61,15 @@ cost:
   laboratory_tests: 39  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 39  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 1927.5396543219999  # single-thread DEM time of all those tests
-  wall_seconds: 1172.6946965479999  # this invocation
+  dem_seconds: 1078.0491222559999  # single-thread DEM time of all those tests
+  wall_seconds: 683.15096974699998  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 5235047
-  date: 2026-12-14T16:54:49Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:22:21Z
   target_file: data/targets/granite.yaml
-  command: build/rockdem calibrate data/targets/granite.yaml -o data/params/granite.yaml --threads 2
+  command: build/rockdem calibrate data/targets/granite.yaml -o /tmp/regen_g/granite.yaml --threads 2
+  inputs:
+    data/targets/granite.yaml: df317237d08ba683
+  input_hash: e9cc26a42f7f4776  # FNV-1a 64 of the input files and the command line

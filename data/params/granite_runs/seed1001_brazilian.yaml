@@ -13,9 +13,9 @@ broken_bonds: {tensile: 683, shear: 0}
 steps: 58672
 dt: 1.182518325e-07  # s
 dt_critical: 1.31390925e-07  # s
-wall_seconds: 26.82351843
-setup_seconds: 1.76650635
-particle_steps_per_second: 2633550.411
+wall_seconds: 11.98644315
+setup_seconds: 0.004316136
+particle_steps_per_second: 5893415.347
 neighbour_rebuilds: 3
 stop_reason: post_peak
 energy: {boundary_work: 2.901803237, initial: 1.104015966e-28, kinetic: 0.004237578703, bonds: 0.9980207137, contacts: 0.154700362, damping: 1.373554317, friction: 0.01454699161, broken_bonds: 0.3584010325, balance_error: 0.0005712854338}  # J; balance_error: (sum - work) / work
@@ -32,8 +32,8 @@ specimen:
   mean_overlap: 0.009470145473
   max_overlap: 0.04451612685
   residual_stress: 412428770.8  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 1.757646738
-  from_cache: false
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
 strain_rate: 0.4429888823  # 1/s
 files:
@@ -43,6 +43,9 @@ files:
   breaks_png: seed1001_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 5235047
-  date: 2026-12-14T16:53:35Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:21:13Z
   command: ""
+  inputs:
+    {}
+  input_hash: 14650fb0739d0383  # FNV-1a 64 of the input files and the command line

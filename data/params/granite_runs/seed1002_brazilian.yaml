@@ -13,9 +13,9 @@ broken_bonds: {tensile: 482, shear: 0}
 steps: 50961
 dt: 1.149456782e-07  # s
 dt_critical: 1.277174202e-07  # s
-wall_seconds: 30.10762757
-setup_seconds: 1.621075857
-particle_steps_per_second: 2037923.574
+wall_seconds: 14.40453652
+setup_seconds: 0.003342425
+particle_steps_per_second: 4259563.916
 neighbour_rebuilds: 1
 stop_reason: post_peak
 energy: {boundary_work: 2.065931049, initial: 0, kinetic: 0.001004240598, bonds: 0.9085125709, contacts: 0.169368358, damping: 0.7405646098, friction: 0.01054518476, broken_bonds: 0.2371346823, balance_error: 0.000580172889}  # J; balance_error: (sum - work) / work
@@ -32,8 +32,8 @@ specimen:
   mean_overlap: 0.01375776405
   max_overlap: 0.06039988495
   residual_stress: 621846044.4  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 1.609948559
-  from_cache: false
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
 strain_rate: 0.4429888823  # 1/s
 files:
@@ -43,6 +43,9 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 5235047
-  date: 2026-12-14T16:53:12Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:21:16Z
   command: ""
+  inputs:
+    {}
+  input_hash: 14650fb0739d0383  # FNV-1a 64 of the input files and the command line

@@ -13,9 +13,9 @@ broken_bonds: {tensile: 437, shear: 0}
 steps: 48101
 dt: 1.172879901e-07  # s
 dt_critical: 1.30319989e-07  # s
-wall_seconds: 11.76794352
-setup_seconds: 0.835394044
-particle_steps_per_second: 4921302.003
+wall_seconds: 10.72314346
+setup_seconds: 0.004727443
+particle_steps_per_second: 5400804.737
 neighbour_rebuilds: 4
 stop_reason: post_peak
 energy: {boundary_work: 2.003565263, initial: 8.442475031e-29, kinetic: 0.003333082965, bonds: 0.877891557, contacts: 0.1819458505, damping: 0.720630274, friction: 0.003540753683, broken_bonds: 0.2169977996, balance_error: 0.0003863386202}  # J; balance_error: (sum - work) / work
@@ -32,8 +32,8 @@ specimen:
   mean_overlap: 0.006492780453
   max_overlap: 0.03008694866
   residual_stress: 272563075.8  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.829445471
-  from_cache: false
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
 strain_rate: 0.4429888823  # 1/s
 files:
@@ -43,6 +43,9 @@ files:
   breaks_png: seed1003_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 5235047
-  date: 2026-12-14T16:54:49Z
+  commit: 9ea45d6
+  date: 2026-12-15T02:22:21Z
   command: ""
+  inputs:
+    {}
+  input_hash: 14650fb0739d0383  # FNV-1a 64 of the input files and the command line
