@@ -87,6 +87,7 @@ add_library(rockdem_calibrate STATIC
   calibrate/journal.cpp
   calibrate/calibration_setup.cpp
   calibrate/probe.cpp
+  calibrate/balanced_runs.cpp
   calibrate/response_model.cpp
   calibrate/calibration.cpp
   calibrate/params_file.cpp
@@ -144,6 +145,7 @@ add_executable(rockdem_tests
   tests/test_target.cpp
   tests/test_rolling.cpp
   tests/test_calibration.cpp
+  tests/test_balanced_runs.cpp
   tests/test_shipped_params.cpp
   tests/test_energy.cpp
   tests/test_skips.cpp

@@ -2,13 +2,12 @@
 
 #include <ceres/ceres.h>
 #include <nlopt.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 
+#include "calibrate/balanced_runs.hpp"
 #include "calibrate/probe.hpp"
 
 namespace rockdem::calibrate {
@@ -270,17 +269,8 @@ std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind,
   const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   const auto& seeds = opt_.fit_seeds;
   std::vector<ProbeResult> runs(seeds.size());
-  std::vector<std::exception_ptr> errors(seeds.size());
-  // One packing per thread: independent runs scale better than threads inside one run, and
-  // each run is serial, hence identical whatever the thread count.
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    try {
-      runs[i] = run_probe(opt_.setup, m, seeds[i], kind, journal_);
-    } catch (...) {
-      errors[i] = std::current_exception();
-      continue;
-    }
+  run_balanced(seeds.size(), [&](std::size_t i) {
+    runs[i] = run_probe(opt_.setup, m, seeds[i], kind, journal_);
 #pragma omp critical(calibration_progress)
     say(format(
         "%s s=%.4f q=%.3f seed %llu: E r/k_n %.4f, nu %.4f, sigma_c r2/R_n %.4f, "
@@ -289,9 +279,7 @@ std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind,
         static_cast<unsigned long long>(seeds[i]), runs[i].response.modulus,
         runs[i].response.poisson, runs[i].response.compressive, runs[i].response.tensile,
         runs[i].from_journal ? "journal," : "ran", runs[i].seconds));
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
   for (const auto& r : runs) {
     o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : 2;
     o_.simulated_tests += r.dem_runs;
@@ -535,17 +523,10 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
                 double* seconds, const std::function<void(const std::string&)>& progress,
                 const std::string& output_dir) {
   std::vector<VerificationResult> results(seeds.size());
-  std::vector<std::exception_ptr> errors(seeds.size());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
+  run_balanced(seeds.size(), [&](std::size_t i) {
     const std::string stem =
         output_dir.empty() ? "" : output_dir + "/seed" + std::to_string(seeds[i]);
-    try {
-      results[i] = run_verification(setup, micro, seeds[i], journal, stem);
-    } catch (...) {
-      errors[i] = std::current_exception();
-      continue;
-    }
+    results[i] = run_verification(setup, micro, seeds[i], journal, stem);
 #pragma omp critical(calibration_progress)
     if (progress)
       progress(
@@ -554,9 +535,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
                  static_cast<unsigned long long>(seeds[i]), results[i].E / 1e6, results[i].nu,
                  results[i].sigma_c / 1e6, results[i].sigma_t / 1e6,
                  results[i].from_journal ? "journal," : "ran", results[i].seconds));
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
   std::vector<double> E, nu, c, t;
   for (const auto& r : results) {
     E.push_back(r.E);

@@ -125,7 +125,7 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
   }
   md << line(
       "Cost: %d elastic probes, %d strength probes and %d verification runs (UCS + "
-      "Brazilian each): %d laboratory tests, %.0f s of single-thread DEM time (%d of them "
+      "Brazilian each): %d laboratory tests, %.0f s of DEM time summed over the tests (%d of them "
       "simulated by the last invocation, %d runs read back from its journal).\n\n",
       o.elastic_runs, o.strength_runs, o.verify_runs, o.laboratory_tests, o.dem_seconds,
       o.simulated_tests, o.journaled);

@@ -3,6 +3,8 @@
 # depths of cut and attack angles, and two-pass disc cuts in the calibrated granite at several
 # spacings; collects the mean forces next to Evans, Goktan and CSM into a CSV, fits the
 # depth exponent, and plots both trends.
+# STUDIES=resolution (not run by default, ~10 min) cuts 8 mm at particle radii 2.5, 2 and 1.6 mm
+# (RADII=...) on two packings each (SEEDS=...); Huang's scaling keeps the macro properties.
 # usage: [STUDIES="depth attack spacing"] [SPACINGS="40 60 80"] [REUSE=1] cutting-trends.sh
 #        [ROCKDEM_BINARY] [OUTPUT_FOLDER] [THREADS]
 # REUSE=1 keeps results already in OUTPUT_FOLDER and only collects and plots them.
@@ -13,7 +15,7 @@ threads=${3:-2}
 root=$(cd "$(dirname "$0")/.." && pwd)
 mkdir -p "$out"
 csv="$out/cutting_trends.csv"
-echo "study,depth_m,attack_deg,spacing_m,F_cutting_N,F_normal_N,F_side_N,evans_N,goktan_N,csm_normal_N,csm_rolling_N,specific_energy_J_m3,wall_s,first_pass_cutting_N,first_pass_normal_N" > "$csv"
+echo "study,depth_m,attack_deg,spacing_m,F_cutting_N,F_normal_N,F_side_N,evans_N,goktan_N,csm_normal_N,csm_rolling_N,specific_energy_J_m3,wall_s,first_pass_cutting_N,first_pass_normal_N,radius_m,seed,spheres" > "$csv"
 value() { grep -E "^  $2:|^$2:" "$1" | head -1 | sed -E 's/.*: ([-0-9.e+]+).*/\1/'; }
 mean_of() {  # component of forces.mean
   sed -n 's/^  mean: {cutting: \([^,]*\), normal: \([^,]*\), side: \([^}]*\)}.*/\1 \2 \3/p' "$1" | head -1
@@ -26,13 +28,13 @@ cut() {  # result config options...: runs one case unless REUSE=1 and its result
   [[ ${REUSE:-0} == 1 && -f $result ]] && return 0
   "$rockdem" cut "$1" -o "$result" "${@:2}" > /dev/null
 }
-row() {  # study depth attack spacing result
+row() {  # study depth attack spacing result [radius_m seed]
   local f=$5
   read -r c n s < <(mean_of "$f")
   local evans goktan csmn csmr
   evans=$(value "$f" evans_cutting || true); goktan=$(value "$f" goktan_cutting || true)
   csmn=$(value "$f" csm_normal || true); csmr=$(value "$f" csm_rolling || true)
-  echo "$1,$2,$3,$4,$c,$n,$s,${evans:-},${goktan:-},${csmn:-},${csmr:-},$(value "$f" specific_energy),$(sed -n 's/.*wall_seconds: \([0-9.e+]*\).*/\1/p' "$f" | head -1),$(first_pass_of "$f")" >> "$csv"
+  echo "$1,$2,$3,$4,$c,$n,$s,${evans:-},${goktan:-},${csmn:-},${csmr:-},$(value "$f" specific_energy),$(sed -n 's/.*wall_seconds: \([0-9.e+]*\).*/\1/p' "$f" | head -1),$(first_pass_of "$f"),${6:-},${7:-},$(sed -n 's/^block: {particles: \([0-9]*\).*/\1/p' "$f")" >> "$csv"
 }
 studies=${STUDIES:-depth attack spacing}
 wants() { [[ " $studies " == *" $1 "* ]]; }
@@ -46,6 +48,13 @@ wants attack && [[ -f "$out/depth_8mm.yaml" ]] && row attack 0.008 50 0 "$out/de
 wants attack && for a in 40 60; do
   cut "$out/attack_${a}.yaml" "$pick" $common --set motion.attack_angle=${a}deg
   row attack 0.008 "$a" 0 "$out/attack_${a}.yaml"
+done
+wants resolution && for r in ${RADII:-2.5 2.0 1.6}; do
+  for seed in ${SEEDS:-1 2}; do
+    f="$out/radius_${r}mm_seed${seed}.yaml"
+    cut "$f" "$pick" $common --set rock.radius=${r}mm --set block.seed=$seed
+    row resolution 0.008 50 0 "$f" "$(awk "BEGIN {print $r / 1000}")" "$seed"
+  done
 done
 disc="$root/cases/disc_granite/disc.yaml"
 wants spacing && for s in ${SPACINGS:-40 60 80}; do
@@ -85,5 +94,10 @@ if command -v gnuplot > /dev/null; then
      '' using (strcol(1) eq \"spacing\" ? 1000*\$4 : 1/0):(\$5/1000) with linespoints title 'DEM rolling, second pass', \
      '' using (strcol(1) eq \"spacing\" ? 1000*\$4 : 1/0):(\$10/1000) with lines title 'CSM normal', \
      '' using (strcol(1) eq \"spacing\" ? 1000*\$4 : 1/0):(\$11/1000) with lines title 'CSM rolling'"
+  plot_study resolution cutting_force_resolution.png \
+    'Linear pick cut, 8 mm: mean forces against particle radius (each packing a point)' \
+    'particle radius (mm)' 0 "'$csv' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$5/1000) with points pt 7 title 'DEM cutting', \
+     '' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$6/1000) with points pt 5 title 'DEM normal', \
+     '' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$8/1000) with lines title 'Evans'"
 fi
 echo "trends: $csv"

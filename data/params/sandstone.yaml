@@ -61,15 +61,15 @@ cost:
   laboratory_tests: 36  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 36  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 801.11212567799998  # single-thread DEM time of all those tests
-  wall_seconds: 509.64645530299998  # this invocation
+  dem_seconds: 768.58640853299994  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 494.111807559  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:10:46Z
+  commit: b8e176d
+  date: 2026-12-15T02:35:35Z
   target_file: data/targets/sandstone.yaml
-  command: build/rockdem calibrate data/targets/sandstone.yaml -o /tmp/regen/sandstone.yaml --threads 2
+  command: build/rockdem calibrate data/targets/sandstone.yaml -o /tmp/regen2/sandstone.yaml --threads 2
   inputs:
     data/targets/sandstone.yaml: 4ade85209351f9f6
-  input_hash: 64dda662951a0325  # FNV-1a 64 of the input files and the command line
+  input_hash: 9a67b009d8cb74bd  # FNV-1a 64 of the input files and the command line

@@ -13,9 +13,9 @@ broken_bonds: {tensile: 592, shear: 0}
 steps: 43293
 dt: 1.963057222e-07  # s
 dt_critical: 2.181174691e-07  # s
-wall_seconds: 8.285121803
-setup_seconds: 0.002813055
-particle_steps_per_second: 6291370.633
+wall_seconds: 11.43017189
+setup_seconds: 0.005067795
+particle_steps_per_second: 4560278.927
 neighbour_rebuilds: 3
 stop_reason: post_peak
 energy: {boundary_work: 7.937260432, initial: 3.779369285e-29, kinetic: 0.023429321, bonds: 3.19656554, contacts: 0.5376037881, damping: 3.215800114, friction: 0.03452226912, broken_bonds: 0.9338527062, balance_error: 0.0005686225983}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1001_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:10:05Z
+  commit: b8e176d
+  date: 2026-12-15T02:34:53Z
   command: ""
   inputs:
     {}

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 3750, shear: 0}
 steps: 64546
 dt: 1.903550745e-07  # s
 dt_critical: 2.115056383e-07  # s
-wall_seconds: 65.37895604
-setup_seconds: 0.011399499
-particle_steps_per_second: 4766489.202
+wall_seconds: 58.67383632
+setup_seconds: 0.009121926
+particle_steps_per_second: 5311193.328
 neighbour_rebuilds: 28
 stop_reason: post_peak
 energy: {boundary_work: 62.76204463, initial: 0, kinetic: 0.05899129543, bonds: 30.47901547, contacts: 2.017536467, damping: 23.08242919, friction: 1.205195375, broken_bonds: 5.932700708, balance_error: 0.0002202585762}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_csv: seed1001_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:10:05Z
+  commit: b8e176d
+  date: 2026-12-15T02:34:52Z
   command: ""
   inputs:
     {}

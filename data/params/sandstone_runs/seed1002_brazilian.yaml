@@ -13,9 +13,9 @@ broken_bonds: {tensile: 498, shear: 0}
 steps: 41077
 dt: 1.908172914e-07  # s
 dt_critical: 2.120192126e-07  # s
-wall_seconds: 7.88392856
-setup_seconds: 0.004251382
-particle_steps_per_second: 6273104.535
+wall_seconds: 10.66182879
+setup_seconds: 0.004156453
+particle_steps_per_second: 4638670.249
 neighbour_rebuilds: 3
 stop_reason: post_peak
 energy: {boundary_work: 6.332769518, initial: 0, kinetic: 0.007261094502, bonds: 2.779987811, contacts: 0.5273520472, damping: 2.21623403, friction: 0.04384795381, broken_bonds: 0.7611224782, balance_error: 0.000479394874}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:09:51Z
+  commit: b8e176d
+  date: 2026-12-15T02:35:00Z
   command: ""
   inputs:
     {}

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 3669, shear: 0}
 steps: 66301
 dt: 1.831088664e-07  # s
 dt_critical: 2.03454296e-07  # s
-wall_seconds: 51.93323753
-setup_seconds: 0.015115731
-particle_steps_per_second: 6163706.39
+wall_seconds: 66.4058386
+setup_seconds: 0.01481342
+particle_steps_per_second: 4820377.767
 neighbour_rebuilds: 33
 stop_reason: post_peak
 energy: {boundary_work: 58.92113308, initial: 0, kinetic: 0.09006606715, bonds: 27.85020505, contacts: 1.810411646, damping: 22.55708884, friction: 1.110821629, broken_bonds: 5.516399376, balance_error: 0.000235221589}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_csv: seed1002_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:09:51Z
+  commit: b8e176d
+  date: 2026-12-15T02:34:59Z
   command: ""
   inputs:
     {}

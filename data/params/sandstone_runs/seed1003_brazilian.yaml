@@ -13,9 +13,9 @@ broken_bonds: {tensile: 491, shear: 0}
 steps: 36001
 dt: 1.947056812e-07  # s
 dt_critical: 2.163396458e-07  # s
-wall_seconds: 6.970725952
-setup_seconds: 0.00423919
-particle_steps_per_second: 6218176.457
+wall_seconds: 5.086269626
+setup_seconds: 0.004335041
+particle_steps_per_second: 8522002.801
 neighbour_rebuilds: 7
 stop_reason: post_peak
 energy: {boundary_work: 6.905681991, initial: 2.890105924e-29, kinetic: 0.006685271132, bonds: 3.105728008, contacts: 0.5394382894, damping: 2.453910746, friction: 0.05439518489, broken_bonds: 0.7490006791, balance_error: 0.0005033808309}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1003_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:10:46Z
+  commit: b8e176d
+  date: 2026-12-15T02:35:35Z
   command: ""
   inputs:
     {}

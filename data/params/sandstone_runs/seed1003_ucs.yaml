@@ -14,9 +14,9 @@ broken_bonds: {tensile: 3556, shear: 0}
 steps: 57729
 dt: 1.900619682e-07  # s
 dt_critical: 2.111799647e-07  # s
-wall_seconds: 47.50500523
-setup_seconds: 0.010524235
-particle_steps_per_second: 5867078.862
+wall_seconds: 30.28849493
+setup_seconds: 0.014169634
+particle_steps_per_second: 9202029.11
 neighbour_rebuilds: 33
 stop_reason: post_peak
 energy: {boundary_work: 55.35595392, initial: 0, kinetic: 0.09551751756, bonds: 26.07528427, contacts: 1.716905689, damping: 21.25809444, friction: 0.9251956957, broken_bonds: 5.300729185, balance_error: 0.0002849356854}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_csv: seed1003_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:10:46Z
+  commit: b8e176d
+  date: 2026-12-15T02:35:35Z
   command: ""
   inputs:
     {}
