@@ -113,13 +113,12 @@ CutScene make_cut_scene(const CutConfig& c) {
 }
 
 void start_pass(const CutConfig& c, CutScene& scene, int pass) {
-  kernel::Tool& t = scene.simulation->tool(scene.tool);
+  kernel::Tool t = scene.simulation->tool(scene.tool);  // the new start, placed below
   const double H = c.block.height, L = c.block.length, d = c.motion.depth;
   const double y = c.motion.tracks[pass];
   const double margin = 2.0 * scene.mean_radius * c.rock.radius_ratio;
   const double far_limit = 0.5 * L - c.block.fixed_layer * 2.0 * scene.mean_radius - 2.0 * d;
   kernel::TriangleMesh mesh = scene.tool_start.mesh;
-  t.angle = 0.0;
   t.angular_speed = 0.0;
   t.free_rolling = false;
   switch (c.motion.kind) {
@@ -170,12 +169,8 @@ void start_pass(const CutConfig& c, CutScene& scene, int pass) {
     }
   }
   t.mesh = mesh;
-  t.pivot = t.pivot_start;
-  t.place_vertices();
-  t.shear.assign(t.shear.size(), Vec3::Zero());
-  t.measure_reach();
+  scene.simulation->place_tool(scene.tool, t);
   scene.duration = scene.travel / c.motion.speed;
-  scene.simulation->invalidate();
 }
 
 ForceFrame force_frame(const CutConfig& c, const kernel::Tool& tool) {

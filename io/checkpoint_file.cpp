@@ -12,7 +12,7 @@ namespace rockdem::io {
 namespace {
 
 using kernel::Vec3;
-constexpr const char* kFormat = "rockdem-checkpoint-1";
+constexpr const char* kFormat = "rockdem-checkpoint-2";
 
 // Shared by both directions: where in the group tree the visitor is.
 class Hdf5Visitor : public kernel::StateVisitor {

@@ -107,6 +107,27 @@ int Simulation::add_tool(const Tool& tool) {
   return static_cast<int>(tools_.size()) - 1;
 }
 
+void Simulation::place_tool(int k, const Tool& start) {
+  if (const std::string problem = start.mesh.closedness_problem(); !problem.empty())
+    throw std::invalid_argument("tool mesh: " + problem);
+  if (start.free_rolling && !(start.rolling_inertia > 0.0))
+    throw std::invalid_argument("tool: free rolling needs a rolling inertia > 0");
+  Tool& t = tools_.at(k);
+  t.mesh = start.mesh;
+  t.pivot_start = t.pivot = start.pivot_start;
+  t.axis = start.axis.normalized();
+  t.angle = 0.0;
+  t.velocity = start.velocity;
+  t.angular_speed = start.angular_speed;
+  t.free_rolling = start.free_rolling;
+  t.rolling_inertia = start.rolling_inertia;
+  t.bearing_moment = start.bearing_moment;
+  t.place_vertices();
+  t.shear.assign(t.shear.size(), Vec3::Zero());
+  t.measure_reach();
+  needs_rebuild_ = true;
+}
+
 void Tool::place_vertices() {
   const Eigen::Matrix3d r = rotation();
   vertices.resize(mesh.vertices.size());

@@ -100,6 +100,12 @@ class Simulation {
   /// Adds a rigid tool and returns its index; its contact stiffness enters the critical time
   /// step. Throws std::invalid_argument if its mesh is not closed or a stiffness is not > 0.
   int add_tool(const Tool& tool);
+  /// Moves tool k to a new start (a new cutting pass): takes its surface (world frame), the
+  /// pivot it is given about, and its motion (axis, velocity, angular speed, free rolling with
+  /// inertia and bearing moment) from `start`; its rotation angle and contact history restart
+  /// from zero and the lists are rebuilt at the next step. Its stiffness, friction, work and
+  /// last reaction carry on. Throws std::invalid_argument as add_tool does.
+  void place_tool(int k, const Tool& start);
   Tool& tool(int k) { return tools_[k]; }
   const Tool& tool(int k) const { return tools_[k]; }
   int tool_count() const { return static_cast<int>(tools_.size()); }

@@ -240,6 +240,36 @@ TEST(ToolKinematics, RotatingToolMovesItsSurfaceRigidlyAboutThePivot) {
               0.0, 1e-12);
 }
 
+TEST(ToolKinematics, PlacingAToolRestartsItsPoseAndContactHistory) {
+  // A new cutting pass: the sliding cube of the Coulomb test, stopped and placed anew where
+  // it was, must press with the same normal force and no remembered shear.
+  const double a = 10 * kRadius, overlap = 0.05 * kRadius;
+  Particles p;
+  p.add(Vec3(0.5 * a, 0.5 * a, a + kRadius - overlap), kRadius, kDensity);
+  p.fixed = {1};
+  Simulation s(std::move(p), options());
+  Tool t = cube_tool(kKn, 0.4);
+  t.velocity = Vec3(0.01, 0, 0);
+  t.axis = Vec3::UnitY();
+  t.angular_speed = 1e-3;
+  const int k = s.add_tool(t);
+  s.run(500);
+  ASSERT_GT(s.particles().force[0].x(), 0.0);  // shear built up
+  ASSERT_GT(s.tool(k).angle, 0.0);
+  const double work = s.tool(k).work;
+  Tool start = cube_tool(kKn, 0.4);
+  s.place_tool(k, start);
+  EXPECT_EQ(s.tool(k).angle, 0.0);
+  EXPECT_EQ(s.tool(k).pivot, start.pivot_start);  // it had moved with the velocity
+  EXPECT_EQ(s.tool(k).vertices, start.mesh.vertices);
+  EXPECT_EQ(s.tool(k).work, work);  // the run's bookkeeping carries on
+  s.step();
+  EXPECT_EQ(s.particles().force[0].x(), 0.0);
+  EXPECT_NEAR(s.particles().force[0].z(), kKn * overlap, 1e-9 * kKn * overlap);
+  start.mesh.facets.pop_back();  // open
+  EXPECT_THROW(s.place_tool(k, start), std::invalid_argument);
+}
+
 TEST(ToolKinematics, FreeRollingDiscIsSpunUpByFrictionUntilItRolls) {
   // A disc dragged across a bed of held spheres with friction starts to turn; its spin
   // approaches the rolling speed v / R.
