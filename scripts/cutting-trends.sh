@@ -96,7 +96,7 @@ if command -v gnuplot > /dev/null; then
      '' using (strcol(1) eq \"spacing\" ? 1000*\$4 : 1/0):(\$11/1000) with lines title 'CSM rolling'"
   plot_study resolution cutting_force_resolution.png \
     'Linear pick cut, 8 mm: mean forces against particle radius (each packing a point)' \
-    'particle radius (mm)' 0 "'$csv' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$5/1000) with points pt 7 title 'DEM cutting', \
+    'particle radius (mm)' 0 "[1.4:2.7] [0:26] '$csv' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$5/1000) with points pt 7 title 'DEM cutting', \
      '' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$6/1000) with points pt 5 title 'DEM normal', \
      '' using (strcol(1) eq \"resolution\" ? 1000*\$16 : 1/0):(\$8/1000) with lines title 'Evans'"
 fi
