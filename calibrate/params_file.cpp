@@ -155,7 +155,8 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     << YAML::Comment("of those, simulated by this invocation");
   y << YAML::Key << "read_from_journal" << YAML::Value << c.journaled;
   y << YAML::Key << "dem_seconds" << YAML::Value << c.dem_seconds
-    << YAML::Comment("DEM wall time of all those tests, summed; a test run alone uses every thread");
+    << YAML::Comment(
+           "DEM wall time of all those tests, summed; a test run alone uses every thread");
   y << YAML::Key << "wall_seconds" << YAML::Value << p.wall_seconds
     << YAML::Comment("this invocation");
   y << YAML::Key << "threads" << YAML::Value << p.threads;
