@@ -163,14 +163,9 @@ target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOU
                                                  ROCKDEM_BINARY="$<TARGET_FILE:rockdem>")
 add_dependencies(rockdem_tests rockdem)
 include(GoogleTest)
-# ctest runs tests side by side (-j): one OpenMP thread each avoids oversubscribing the cores.
-set(ROCKDEM_TEST_ENVIRONMENT "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache;OMP_NUM_THREADS=1")
-if(ROCKDEM_SANITIZE)
-  # Short allocation stack traces, no fill and a small quarantine: the kernel allocates per step
-  # and ASan's defaults made that the bottleneck. Leak checking stays on.
-  list(APPEND ROCKDEM_TEST_ENVIRONMENT
-       "ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16"
-       "UBSAN_OPTIONS=print_stacktrace=1")
-endif()
+# gtest_discover_tests passes only the first entry of a list-valued ENVIRONMENT on to the
+# tests (the rest were silently dropped until stop 12), so it carries one: the packing cache.
+# The thread count (one OpenMP thread per test, since ctest runs them side by side) and the
+# sanitizer options are set by the Makefile's test and sanitize targets (TEST_ENV).
 gtest_discover_tests(rockdem_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
-                     "${ROCKDEM_TEST_ENVIRONMENT}")
+                     "ROCKDEM_CACHE=${CMAKE_BINARY_DIR}/test-cache")

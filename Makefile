@@ -27,8 +27,16 @@ run: build-app
 case-paper: build-app
 	bash cases/sandstone/run.sh $(BUILD)/rockdem results/sandstone-paper
 
+# ctest runs tests side by side (-j): one OpenMP thread each avoids oversubscribing the cores
+# (two-thread processes side by side made the suite 2-3x slower).
+TEST_ENV := OMP_NUM_THREADS=1
+# Short allocation stack traces, no fill and a small quarantine: the kernel allocates per step
+# and ASan's defaults made that the bottleneck. Leak checking stays on.
+SAN_TEST_ENV := $(TEST_ENV) ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16 \
+  UBSAN_OPTIONS=print_stacktrace=1
+
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
 
 # The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # (a separate build folder); any report fails the test that triggered it.
@@ -36,7 +44,7 @@ sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DROCKDEM_SANITIZE=ON -DROCKDEM_FUZZ=ON > /dev/null
 	cmake --build $(SAN_BUILD) -j $(JOBS)
-	cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(SAN_BUILD) && $(SAN_TEST_ENV) ctest --output-on-failure -j $(JOBS)
 
 # Bounded libFuzzer runs of the config, packing and STL readers (FUZZ_SECONDS each), from the
 # seeds in tests/fuzz/seeds; a crash leaves its input in $(SAN_BUILD)/fuzz-<target>-crash-*
