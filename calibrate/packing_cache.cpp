@@ -13,8 +13,10 @@
 namespace rockdem::calibrate {
 namespace {
 
-// Bump when the generator changes, so stale packings are never reused.
-constexpr int kGeneratorVersion = 1;
+// Bump when the generator changes, so stale packings are never reused. 2: a point's
+// coordinates are drawn in a fixed order (version 1 caches written by a clang build hold
+// other packings than g++ would generate, and were being reused by the fixed code).
+constexpr int kGeneratorVersion = 2;
 
 std::string cache_key(const Container& c, const RandomPackingOptions& o) {
   std::ostringstream s;
