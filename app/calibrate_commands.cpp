@@ -41,10 +41,13 @@ std::string stem(const std::string& path) {
   return (fs::path(path).parent_path() / fs::path(path).stem()).string();
 }
 
-// Terminal: each event on its own line; always: the same lines in the log file.
+// Terminal: each event on its own line; always: the same lines in the log file. A resumed
+// calibration appends to the log of the run it continues; a fresh one starts a new log (an
+// old run's lines ahead of its own made a shipped log read as two calibrations).
 class EventLog {
  public:
-  explicit EventLog(const std::string& path) : out_(path, std::ios::app), tty_(::isatty(2)) {}
+  EventLog(const std::string& path, bool resuming)
+      : out_(path, resuming ? std::ios::app : std::ios::trunc), tty_(::isatty(2)) {}
   void operator()(const std::string& line) {
     const std::lock_guard lock(mutex_);
     out_ << line << '\n';
@@ -84,9 +87,9 @@ int run_calibrate(const CommandLine& cl) {
     fs::create_directories(fs::path(output).parent_path());
   options.output_dir = stem(output) + "_runs";
   fs::create_directories(options.output_dir);
-  EventLog log(stem(output) + "_log.txt");
-  options.progress = [&log](const std::string& line) { log(line); };
   Journal journal(output + ".journal");
+  EventLog log(stem(output) + "_log.txt", journal.size() > 0);
+  options.progress = [&log](const std::string& line) { log(line); };
   if (journal.size())
     log("resuming: " + std::to_string(journal.size()) + " finished runs in " + journal.path());
   const CalibrationOutcome outcome = calibrate::calibrate(target, options, journal);

@@ -22,10 +22,17 @@ struct CalibrationSetup {
   /// the platen speed against the sound speed of the lattice, per bond breaking stretch.
   /// Held fixed, a test with other k_n, R_n or density is the same motion with displacements
   /// scaled by R_n / (k_n r) (exact but for the geometric nonlinearity of strains ~1e-3), so
-  /// the dimensionless responses of probe runs are those of the final parameters. 4e-3 is
-  /// chosen from the run-time-against-error study (docs/performance.md): 1.5 % from a run at
-  /// an eighth of the rate, inside a single run's scatter, at half the cost of 2e-3.
-  double dimensionless_rate = 4e-3;
+  /// the dimensionless responses of probe runs are those of the final parameters. 8e-3 is
+  /// chosen from the rate studies (docs/performance.md): at resolution 10 within a single
+  /// run's scatter of a run at an eighth of the rate; at the calibration's resolution 14, on
+  /// the sandstone's three verification packings, means within 0.1 % (E), 0.0001 (nu) and
+  /// 1.7 % (strengths) of 2e-3, at a third of its wall time and half that of 4e-3.
+  double dimensionless_rate = 8e-3;
+  /// Dimensionless rate of the elastic-only probes [-]. They never break a bond, so they run
+  /// at approach_factor x this rate from start to end: at 8e-3 (3.2e-2 in effect) a small
+  /// specimen's E came out 2 % low and nu 0.007 high against its full test; at 4e-3 within
+  /// 0.3 % and 0.002 (tests/test_skips.cpp). They are a tenth of a full test's steps.
+  double elastic_rate = 4e-3;
   double approach_factor = 4.0;  ///< faster closure until the first bond breaks [-]
   /// Strength runs stop once below this fraction of the peak (as the lab tests' default: a
   /// higher one stops small Brazilian discs at a local drop before the true peak) [-].
@@ -38,8 +45,8 @@ struct CalibrationSetup {
   double ucs_height() const { return 2.0 * diameter(); }
   double disc_thickness() const { return 0.5 * diameter(); }
   /// The strain rate [1/s] of a test of length `length` [m] with normal stiffness k_n [N/m]
-  /// and bond strength R_n [N].
-  double strain_rate(double k_n, double R_n, double length) const;
+  /// and bond strength R_n [N], at the dimensionless rate `rate` (default: dimensionless_rate).
+  double strain_rate(double k_n, double R_n, double length, double rate = 0.0) const;
 };
 
 /// Which runs a laboratory configuration is for.

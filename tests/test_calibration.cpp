@@ -58,10 +58,12 @@ TEST(ResponseCurve, FewPointsMoveOnlyTheScale) {
 }
 
 // Round trip: pick micro-parameters, simulate their macro properties, calibrate from those,
-// and recover them. Small specimens (10 particles across) and one packing at the default
-// dimensionless rate, so it runs in about a minute and a half; fitting and checking on the
-// same packing tests the search itself, free of packing-to-packing scatter. (At 2.5 x the
-// default rate, a single small specimen's sigma_c jumped by 4 % between nearby parameters.)
+// and recover them. Small specimens (10 particles across) and one packing at a dimensionless
+// rate of 4e-3 (the default until stop 13), so it runs in about a minute and a half; fitting
+// and checking on the same packing tests the search itself, free of packing-to-packing
+// scatter. (At 1e-2, a single small specimen's sigma_c jumped by 4 % between nearby
+// parameters: small specimens are more rate-sensitive than the full-size ones the default
+// was chosen on.)
 TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   CalibrationOptions options;
   CalibrationSetup& s = options.setup;

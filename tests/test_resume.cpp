@@ -75,9 +75,13 @@ TEST(Resume, CalibrationKilledAtSeveralPointsEndsWithTheSameParameterFile) {
   const auto dir = ts::scratch("resume-kill");
   ts::write_text(dir / "target.yaml", kTarget);
   const std::string target = (dir / "target.yaml").string();
+  fs::create_directories(dir / "a");
+  ts::write_text(dir / "a" / "p_log.txt", "a stale line of an earlier calibration\n");
   const auto whole =
       ts::run_rockdem("calibrate " + target + " -o " + (dir / "a" / "p.yaml").string());
   ASSERT_TRUE(whole.exit_code == 0 || whole.exit_code == 3) << whole.output;
+  EXPECT_EQ(ts::read_text(dir / "a" / "p_log.txt").find("stale"), std::string::npos)
+      << "a calibration from scratch starts a new log";
   const long total = lines_in(dir / "a" / "p.yaml.journal");
   ASSERT_GE(total, 5);
 
@@ -94,5 +98,7 @@ TEST(Resume, CalibrationKilledAtSeveralPointsEndsWithTheSameParameterFile) {
   const auto resumed = ts::run_rockdem("calibrate " + target + " -o " + out.string());
   ASSERT_EQ(resumed.exit_code, whole.exit_code) << resumed.output;
   EXPECT_EQ(lines_in(journal), total) << "no finished run may be repeated";
+  EXPECT_NE(ts::read_text(dir / "b" / "p_log.txt").find("resuming"), std::string::npos)
+      << "a resumed calibration appends to the log it continues";
   EXPECT_EQ(comparable(dir / "a" / "p.yaml"), comparable(out));
 }

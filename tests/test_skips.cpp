@@ -56,8 +56,10 @@ TEST(Skips, StoppingAfterThePeakKeepsThePeak) {
   EXPECT_EQ(early.nu, late.nu);
 }
 
-// At 12 particles across: 0.4 % on E r/k_n, 0.001 on nu, a tenth of the steps. (At 8 across the
-// probe and the full test disagree by 19 % on E: too few particles for either.)
+// At 12 particles across, at the default rates (elastic probe 4e-3, full test 8e-3): 0.04 % on
+// E r/k_n, 0.001 on nu, a tenth of the steps. (At 8 across the probe and the full test
+// disagree by 19 % on E: too few particles for either. With the elastic probe at 8e-3 too,
+// 1.9 % and 0.007: it runs at the approach speed throughout.)
 TEST(Skips, ElasticOnlyProbeGivesTheFullTestsModulus) {
   calibrate::CalibrationSetup s;
   s.radius = 1e-3;

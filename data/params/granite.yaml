@@ -2,10 +2,10 @@
 rock: granite-representative
 status: unreachable
 material:
-  k_n: 276233210.20529813 N/m
-  k_T: 37290039.207909308 N/m
-  R_n: 357.50463902103473 N
-  R_T: 2860.0371064116539 N
+  k_n: 275798270.19099027 N/m
+  k_T: 37261365.428636156 N/m
+  R_n: 352.07703466582183 N
+  R_T: 2816.6162754368343 N
   friction: 0.5
   density: 2650 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
@@ -17,38 +17,39 @@ specimen:
   brazilian: {shape: disc, diameter: 50 mm, height: 25 mm}
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
-  dimensionless_rate: 0.0040000000000000001  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.22149444116376787 1/s
-  brazilian_strain_rate: 0.44298888232753575 1/s
+  dimensionless_rate: 0.0080000000000000002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
+  ucs_strain_rate: 0.43660732670323871 1/s
+  brazilian_strain_rate: 0.87321465340647741 1/s
   approach_factor: 4
+  elastic_rate: 0.0040000000000000001  # dimensionless rate of the elastic-only probes
 time_step: {safety: 0.90000000000000002}
 dimensionless:
-  k_T/k_n: 0.13499477191824666
-  R_T/R_n: 7.999999983897764
-  R_n/(k_n r): 0.00072475933542888525  # breaking stretch of the result
-  E r/k_n: 0.32322585043035423
-  sigma_c r^2/R_n: 0.60645949873938165
-  sigma_t r^2/R_n: 0.10753051638135791  # means over the fitting packings
+  k_T/k_n: 0.13510369518573365
+  R_T/R_n: 7.9999999946325939
+  R_n/(k_n r): 0.00071488171146368961  # breaking stretch of the result
+  E r/k_n: 0.32373558479494435
+  sigma_c r^2/R_n: 0.61537337079423904
+  sigma_t r^2/R_n: 0.10918627410458767  # means over the fitting packings
 target: {E: 50000 MPa, nu: 0.25, sigma_c: 150 MPa, sigma_t: 10 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
-  E: {mean: 50572.407704416284 MPa, std: 771.29159404457914 MPa, n: 3, values: [51386.162354134372, 50478.968173370435, 49852.09258574406]}
-  nu: {mean: 0.25100959746594287, std: 0.0038107961001929195, n: 3, values: [0.25334211102869658, 0.25307470297885049, 0.24661197839028162]}
-  sigma_c: {mean: 68.691551999759142 MPa, std: 3.4914054625861879 MPa, n: 3, values: [72.71556462494182, 66.466463781660934, 66.892627592674657]}
-  sigma_t: {mean: 13.43439771853266 MPa, std: 0.20428232014225772 MPa, n: 3, values: [13.473388998311066, 13.213429930695817, 13.616374226591095]}
-errors: {E: 0.011448154088325557, nu: 0.0010095974659428686, sigma_c: -0.54205632000160575, sigma_t: 0.34343977185326602}  # verified means against targets; relative, nu absolute
+  E: {mean: 50194.605105790084 MPa, std: 883.96596961219393 MPa, n: 3, values: [51214.909275580823, 49659.345526731617, 49709.560515057827]}
+  nu: {mean: 0.25127059790976058, std: 0.0037480617787917225, n: 3, values: [0.2533372723285956, 0.25353037620583918, 0.24694414519484692]}
+  sigma_c: {mean: 66.908433340822526 MPa, std: 1.6555194618094013 MPa, n: 3, values: [68.719297663739724, 65.472602752312227, 66.533399606415628]}
+  sigma_t: {mean: 12.948034294549368 MPa, std: 0.47880905747417984 MPa, n: 3, values: [12.417717275493482, 13.077800751156648, 13.348584856997974]}
+errors: {E: 0.0038921021158015989, nu: 0.0012705979097605846, sigma_c: -0.55394377772784975, sigma_t: 0.29480342945493687}  # verified means against targets; relative, nu absolute
 fitting:
   seeds: [1, 2, 3]
   achieved:
-    E: {mean: 50000.000000000007 MPa, std: 1786.6356620301581 MPa, n: 3, values: [51256.598149438709, 50788.665218041191, 47954.736632520122]}
-    nu: {mean: 0.24997115586932822, std: 0.003860146660431964, n: 3, values: [0.25297446551927183, 0.25132183878732467, 0.24561716330138827]}
-    sigma_c: {mean: 67.992269598126796 MPa, std: 2.0525472315498052 MPa, n: 3, values: [67.247996750180036, 70.313121902776402, 66.41569014142398]}
-    sigma_t: {mean: 12.055617687619057 MPa, std: 0.31838132501055338 MPa, n: 3, values: [12.207526735508722, 12.26959315348628, 11.689733173862173]}
+    E: {mean: 50000 MPa, std: 1758.3755184934512 MPa, n: 3, values: [51288.666922171797, 50714.485009796917, 47996.848068031286]}
+    nu: {mean: 0.25028974549871413, std: 0.0038461894238782358, n: 3, values: [0.25314824615724563, 0.25180411599646302, 0.24591687434243381]}
+    sigma_c: {mean: 67.944209590245109 MPa, std: 3.2066356524930022 MPa, n: 3, values: [67.282137118828999, 71.430203391402173, 65.120288260504154]}
+    sigma_t: {mean: 12.055404806622008 MPa, std: 0.53745756484427243 MPa, n: 3, values: [12.221330062130725, 12.49033429233976, 11.454550065395537]}
 verification:
   seeds: [1001, 1002, 1003]
 unreachable:
   unmet:
-    - "sigma_c: 67.99 MPa achievable against 150 MPa (-54.7 %, tolerance 3.0 %)"
+    - "sigma_c: 67.94 MPa achievable against 150 MPa (-54.7 %, tolerance 3.0 %)"
     - "sigma_t: 12.06 MPa achievable against 10 MPa (+20.6 %, tolerance 3.0 %)"
     - "sigma_c/sigma_t: at most 5.65 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 15.00"
   closest_point: "the material above: the weighted least-squares compromise"
@@ -61,15 +62,15 @@ cost:
   laboratory_tests: 39  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 39  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 1078.0491222559999  # single-thread DEM time of all those tests
-  wall_seconds: 683.15096974699998  # this invocation
+  dem_seconds: 603.85705737199999  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 399.95658942400001  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:22:21Z
+  commit: a650db6
+  date: 2026-12-15T06:40:34Z
   target_file: data/targets/granite.yaml
-  command: build/rockdem calibrate data/targets/granite.yaml -o /tmp/regen_g/granite.yaml --threads 2
+  command: build/rockdem calibrate data/targets/granite.yaml -o data/params/granite.yaml --threads 2
   inputs:
     data/targets/granite.yaml: df317237d08ba683
-  input_hash: e9cc26a42f7f4776  # FNV-1a 64 of the input files and the command line
+  input_hash: e2e37fbe32ba2943  # FNV-1a 64 of the input files and the command line

@@ -2,10 +2,10 @@
 rock: sandstone-sandvik
 status: unreachable
 material:
-  k_n: 94562700.421149835 N/m
-  k_T: 17354782.535967071 N/m
-  R_n: 367.71282264419261 N
-  R_T: 2941.7025633906032 N
+  k_n: 94388997.427859977 N/m
+  k_T: 17320086.509823408 N/m
+  R_n: 364.78465484588577 N
+  R_T: 2918.2772211455713 N
   friction: 0.5
   density: 2500 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
@@ -17,40 +17,41 @@ specimen:
   brazilian: {shape: disc, diameter: 50 mm, height: 25 mm}
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
-  dimensionless_rate: 0.0040000000000000001  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.40088598093932931 1/s
-  brazilian_strain_rate: 0.80177196187865862 1/s
+  dimensionless_rate: 0.0080000000000000002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
+  ucs_strain_rate: 0.79611883249944604 1/s
+  brazilian_strain_rate: 1.5922376649988921 1/s
   approach_factor: 4
+  elastic_rate: 0.0040000000000000001  # dimensionless rate of the elastic-only probes
 time_step: {safety: 0.90000000000000002}
 dimensionless:
-  k_T/k_n: 0.18352672310197171
-  R_T/R_n: 7.9999999516934492
-  R_n/(k_n r): 0.002177594122879893  # breaking stretch of the result
-  E r/k_n: 0.35294042842853685
-  sigma_c r^2/R_n: 0.67425892635002627
-  sigma_t r^2/R_n: 0.12468259496171498  # means over the fitting packings
+  k_T/k_n: 0.18349687974025658
+  R_T/R_n: 7.9999999516933782
+  R_n/(k_n r): 0.0021642290127069472  # breaking stretch of the result
+  E r/k_n: 0.35358994066557375
+  sigma_c r^2/R_n: 0.67630184293624274
+  sigma_t r^2/R_n: 0.12573390224287481  # means over the fitting packings
 target: {E: 18690 MPa, nu: 0.23000000000000001, sigma_c: 127 MPa, sigma_t: 12 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
-  E: {mean: 18926.551160307812 MPa, std: 318.53345572766614 MPa, n: 3, values: [19270.518774377702, 18867.387000369952, 18641.747706175785]}
-  nu: {mean: 0.2307865168190843, std: 0.0033665655835309772, n: 3, values: [0.23212093461455904, 0.23328131056026988, 0.22695730528242403]}
-  sigma_c: {mean: 78.800668964658882 MPa, std: 1.9293592763957124 MPa, n: 3, values: [80.792495606540356, 78.668987782054018, 76.940523505382288]}
-  sigma_t: {mean: 16.239063029685777 MPa, std: 0.47350132080429969 MPa, n: 3, values: [16.303481705818747, 15.736650356425493, 16.677057026813092]}
-errors: {E: 0.012656562884313161, nu: 0.0007865168190842875, sigma_c: -0.37952229161685913, sigma_t: 0.35325525247381462}  # verified means against targets; relative, nu absolute
+  E: {mean: 18923.912637146437 MPa, std: 328.13005336715383 MPa, n: 3, values: [19273.777955280922, 18874.936424114017, 18623.023532044372]}
+  nu: {mean: 0.23074510174422347, std: 0.0032773777343890146, n: 3, values: [0.23190999343681304, 0.23328090465681092, 0.22704440713904642]}
+  sigma_c: {mean: 78.145116527621283 MPa, std: 1.9783665043978182 MPa, n: 3, values: [80.241057567267902, 76.310248686372205, 77.884043329223758]}
+  sigma_t: {mean: 16.028780599881713 MPa, std: 0.86595238987847967 MPa, n: 3, values: [15.544223814757594, 15.513578244814575, 17.028539740072965]}
+errors: {E: 0.012515389895475515, nu: 0.00074510174422345865, sigma_c: -0.38468412182975364, sigma_t: 0.33573171665680945}  # verified means against targets; relative, nu absolute
 fitting:
   seeds: [1, 2, 3]
   achieved:
-    E: {mean: 18690.000000000004 MPa, std: 604.47475808883587 MPa, n: 3, values: [19123.361253024068, 18947.17404683162, 17999.464700144323]}
-    nu: {mean: 0.23002632925008931, std: 0.0033808109647003783, n: 3, values: [0.23230420597305729, 0.23163299483041097, 0.22614178694679965]}
-    sigma_c: {mean: 77.751993581179732 MPa, std: 2.2493364274433905 MPa, n: 3, values: [76.608870260907196, 80.343324082003136, 76.30378640062888]}
-    sigma_t: {mean: 14.377741167812896 MPa, std: 0.24914763498352102 MPa, n: 3, values: [14.63708834976706, 14.355904599361507, 14.14023055431012]}
+    E: {mean: 18690 MPa, std: 567.5652596045511 MPa, n: 3, values: [19079.794393806991, 18951.365415883767, 18038.840190309238]}
+    nu: {mean: 0.23000261683007889, std: 0.0034812116265223614, n: 3, values: [0.23239454588300132, 0.23160448020092902, 0.22600882440630632]}
+    sigma_c: {mean: 77.366541971261142 MPa, std: 2.9091215491529669 MPa, n: 3, values: [77.452917347296406, 80.231513951926985, 74.415194614560022]}
+    sigma_t: {mean: 14.383514294224497 MPa, std: 0.39987486950135798 MPa, n: 3, values: [14.169897950448696, 14.844830511878108, 14.135814420346692]}
 verification:
   seeds: [1001, 1002, 1003]
 unreachable:
   unmet:
-    - "sigma_c: 77.75 MPa achievable against 127 MPa (-38.8 %, tolerance 3.0 %)"
-    - "sigma_t: 14.38 MPa achievable against 12 MPa (+19.8 %, tolerance 3.0 %)"
-    - "sigma_c/sigma_t: at most 5.38 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 10.58"
+    - "sigma_c: 77.37 MPa achievable against 127 MPa (-39.1 %, tolerance 3.0 %)"
+    - "sigma_t: 14.38 MPa achievable against 12 MPa (+19.9 %, tolerance 3.0 %)"
+    - "sigma_c/sigma_t: at most 5.33 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 10.58"
   closest_point: "the material above: the weighted least-squares compromise"
   model_option: "bonded spheres fail in local tension under compression (every bond broken before the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (docs/calibration.md: material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like and partly slit interfaces, bonds left out: 3.1-5.4). What the literature uses to reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) or full flat joints with gapped elements (Potyondy 2012), not implemented in this version"
 cost:
@@ -61,15 +62,15 @@ cost:
   laboratory_tests: 36  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 36  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 768.58640853299994  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 494.111807559  # this invocation
+  dem_seconds: 434.77926760100007  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 275.61630362900002  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: b8e176d
-  date: 2026-12-15T02:35:35Z
+  commit: a650db6
+  date: 2026-12-15T06:33:53Z
   target_file: data/targets/sandstone.yaml
-  command: build/rockdem calibrate data/targets/sandstone.yaml -o /tmp/regen2/sandstone.yaml --threads 2
+  command: build/rockdem calibrate data/targets/sandstone.yaml -o data/params/sandstone.yaml --threads 2
   inputs:
     data/targets/sandstone.yaml: 4ade85209351f9f6
-  input_hash: 9a67b009d8cb74bd  # FNV-1a 64 of the input files and the command line
+  input_hash: 70b913436a481746  # FNV-1a 64 of the input files and the command line

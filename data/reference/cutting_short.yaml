@@ -9,14 +9,14 @@ pick_linear:
   config: cases/pick_sandstone/linear.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.depth: 5 mm, motion.speed: 2 m/s, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 5076.7728956026649, mean_normal: 6434.1993238556897, broken_bonds: 719}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 4527.7909590608333, mean_normal: 5154.7918095834148, broken_bonds: 594}
 pick_drum:
   config: cases/pick_sandstone/pick.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.drum_radius: 0.1 m, motion.depth: 5 mm, motion.speed: 2 m/s, motion.steady_from: 0.3, motion.steady_to: 0.7, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 4804.7300719817722, mean_normal: 4291.8666378381831, broken_bonds: 705}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 3160.8544605272136, mean_normal: 1770.3071689434641, broken_bonds: 612}
 disc_rolling:
   config: cases/disc_granite/disc.yaml
   overrides: {rock.params: ../../data/params/sandstone.yaml, rock.radius: 2 mm, block.length: 60 mm, block.width: 60 mm, block.height: 24 mm, tool.diameter: 150 mm, tool.hub_width: 30 mm, tool.segments: 120, motion.depth: 4 mm, motion.passes: 1, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02}
-  expected: {particles: 1512, bonds: 5175, mean_cutting: 13051.457379615635, mean_normal: 50881.938583268471, broken_bonds: 1305}
+  expected: {particles: 1512, bonds: 5175, mean_cutting: 7764.6169768240325, mean_normal: 27822.304941911661, broken_bonds: 1197}

@@ -1,24 +1,24 @@
 test: brazilian
 config: <calibration>
-sigma_t: 13213429.93  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.7633679157  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+sigma_t: 13077800.75  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.7633732697  # mean rho/R of the first pre-peak breaks; uniform = 0.67
 first_breaks_central_fraction: 0.05263157895  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.5177664975  # share within R/2; uniform = 0.25
-peak_force: 25944.509  # N
-peak_strain: 0.00274456954
+prepeak_breaks_central_fraction: 0.5226130653  # share within R/2; uniform = 0.25
+peak_force: 25678.20173  # N
+peak_strain: 0.002726553079
 particles: 1204
 bonds: 4286
 coordination_number: 7.119601329
-broken_bonds: {tensile: 482, shear: 0}
-steps: 50961
-dt: 1.149456782e-07  # s
-dt_critical: 1.277174202e-07  # s
-wall_seconds: 14.40453652
-setup_seconds: 0.003342425
-particle_steps_per_second: 4259563.916
+broken_bonds: {tensile: 577, shear: 0}
+steps: 28769
+dt: 1.150362784e-07  # s
+dt_critical: 1.278180872e-07  # s
+wall_seconds: 5.855801626
+setup_seconds: 0.003077895
+particle_steps_per_second: 5915138.219
 neighbour_rebuilds: 1
 stop_reason: post_peak
-energy: {boundary_work: 2.065931049, initial: 0, kinetic: 0.001004240598, bonds: 0.9085125709, contacts: 0.169368358, damping: 0.7405646098, friction: 0.01054518476, broken_bonds: 0.2371346823, balance_error: 0.000580172889}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 2.389630272, initial: 0, kinetic: 0.00227852988, bonds: 0.9529723505, contacts: 0.1705334634, damping: 0.9771294936, friction: 0.0142781989, broken_bonds: 0.2735080696, balance_error: 0.0004476986545}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -31,11 +31,11 @@ specimen:
   porosity: 0.3819420795
   mean_overlap: 0.01375776405
   max_overlap: 0.06039988495
-  residual_stress: 621846044.4  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 620866923.5  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.4429888823  # 1/s
+strain_rate: 0.8732146534  # 1/s
 files:
   curve_csv: seed1002_brazilian_curve.csv
   curve_png: seed1002_brazilian_curve.png
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:21:16Z
+  commit: a650db6
+  date: 2026-12-15T06:39:47Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 4.985209259e+10  # Pa, gauge strain
-nu: 0.2466119784
-sigma_c: 66892627.59  # Pa
-E_platen: 4.546321846e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 6}
-peak_force: 131343.3671  # N
-peak_strain: 0.00204825044
+E: 4.970956052e+10  # Pa, gauge strain
+nu: 0.2469441452
+sigma_c: 66533399.61  # Pa
+E_platen: 4.591514251e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 5}
+peak_force: 130638.0246  # N
+peak_strain: 0.002132163791
 particles: 4828
 bonds: 17230
 coordination_number: 7.137531069
-broken_bonds: {tensile: 3834, shear: 0}
-steps: 65011
-dt: 1.144906821e-07  # s
-dt_critical: 1.27211869e-07  # s
-wall_seconds: 56.79421939
-setup_seconds: 0.011575522
-particle_steps_per_second: 5526497.439
+broken_bonds: {tensile: 4026, shear: 0}
+steps: 35929
+dt: 1.145809237e-07  # s
+dt_critical: 1.273121374e-07  # s
+wall_seconds: 23.27905089
+setup_seconds: 0.015486131
+particle_steps_per_second: 7451558.607
 neighbour_rebuilds: 13
 stop_reason: post_peak
-energy: {boundary_work: 18.01287031, initial: 0, kinetic: 0.01583951433, bonds: 7.861721135, contacts: 0.4342744316, damping: 7.50250482, friction: 0.3333277297, broken_bonds: 1.869738225, balance_error: 0.0002517948984}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 19.54401405, initial: 0, kinetic: 0.01893282352, bonds: 9.196075095, contacts: 0.4812034605, damping: 7.685743237, friction: 0.2429007962, broken_bonds: 1.924981249, balance_error: 0.0002979229673}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,19 @@ specimen:
   porosity: 0.389613447
   mean_overlap: 0.001152372156
   max_overlap: 0.007282509054
-  residual_stress: 46329200.6  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 46256253.46  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.2214944412  # 1/s
+strain_rate: 0.4366073267  # 1/s
 files:
   curve_csv: seed1003_ucs_curve.csv
   curve_png: seed1003_ucs_curve.png
   breaks_csv: seed1003_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 9ea45d6
-  date: 2026-12-15T02:22:20Z
+  commit: a650db6
+  date: 2026-12-15T06:40:33Z
   command: ""
   inputs:
     {}

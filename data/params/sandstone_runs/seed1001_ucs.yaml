@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.927051877e+10  # Pa, gauge strain
-nu: 0.2321209346
-sigma_c: 80792495.61  # Pa
-E_platen: 1.797791759e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 22}
-peak_force: 158635.6942  # N
-peak_strain: 0.006262303274
+E: 1.927377796e+10  # Pa, gauge strain
+nu: 0.2319099934
+sigma_c: 80241057.57  # Pa
+E_platen: 1.796148285e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 20}
+peak_force: 157552.9481  # N
+peak_strain: 0.006276686305
 particles: 4828
 bonds: 17265
 coordination_number: 7.152029826
-broken_bonds: {tensile: 3750, shear: 0}
-steps: 64546
-dt: 1.903550745e-07  # s
-dt_critical: 2.115056383e-07  # s
-wall_seconds: 58.67383632
-setup_seconds: 0.009121926
-particle_steps_per_second: 5311193.328
-neighbour_rebuilds: 28
+broken_bonds: {tensile: 4158, shear: 0}
+steps: 34695
+dt: 1.905301481e-07  # s
+dt_critical: 2.117001646e-07  # s
+wall_seconds: 32.65687628
+setup_seconds: 0.011795838
+particle_steps_per_second: 5129316.673
+neighbour_rebuilds: 30
 stop_reason: post_peak
-energy: {boundary_work: 62.76204463, initial: 0, kinetic: 0.05899129543, bonds: 30.47901547, contacts: 2.017536467, damping: 23.08242919, friction: 1.205195375, broken_bonds: 5.932700708, balance_error: 0.0002202585762}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 67.99138267, initial: 0, kinetic: 0.122425316, bonds: 31.11152966, contacts: 2.003838857, damping: 26.9916547, friction: 1.133552621, broken_bonds: 6.649390458, balance_error: 0.0003089940596}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,19 @@ specimen:
   porosity: 0.3875792517
   mean_overlap: 0.002107733774
   max_overlap: 0.01260227749
-  residual_stress: 29724156.13  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 29669555.59  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.4008859809  # 1/s
+strain_rate: 0.7961188325  # 1/s
 files:
   curve_csv: seed1001_ucs_curve.csv
   curve_png: seed1001_ucs_curve.png
   breaks_csv: seed1001_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: b8e176d
-  date: 2026-12-15T02:34:52Z
+  commit: a650db6
+  date: 2026-12-15T06:33:30Z
   command: ""
   inputs:
     {}
