@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Ensemble of linear pick cuts (cases/pick_sandstone/linear.yaml) over block packings, to
+# compare scene choices by their mean forces with a standard error: one cut's mean force
+# scatters by 8-30 % between packings (docs/cutting.md, "Stop 12"), so single cuts cannot
+# show a few-per-cent effect.
+# usage: scripts/cutting-ensemble.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [SEEDS] [JOBS]
+#   variants (VARIANTS, space-separated names): default (sleeping on, sides held),
+#   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free).
+# Writes OUTPUT_FOLDER/ensemble.csv (one row per cut) and prints means and standard errors.
+set -euo pipefail
+rockdem=${1:-build/rockdem}
+out=${2:-results/ensemble}
+seeds=${3:-8}
+jobs=${4:-2}
+variants=${VARIANTS:-default nosleep free}
+root=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$out"
+overrides() {
+  case "$1" in
+    default) echo "" ;;
+    nosleep) echo "--set sleep.enabled=false" ;;
+    free) echo "--set sleep.enabled=false --set block.hold_sides=false" ;;
+    free_sleep) echo "--set block.hold_sides=false" ;;
+    *) echo "unknown variant $1" >&2; exit 2 ;;
+  esac
+}
+run_one() {  # variant seed
+  local result="$out/$1_seed$2.yaml"
+  [ -s "$result" ] && return 0
+  # shellcheck disable=SC2046
+  "$rockdem" cut "$root/cases/pick_sandstone/linear.yaml" -o "$result" --seed "$2" \
+    --set output.snapshots=0 --set output.plot=false $(overrides "$1") --threads 1 \
+    > "$out/$1_seed$2.log" 2>&1
+}
+export -f run_one overrides
+export rockdem out root
+for v in $variants; do for s in $(seq 1 "$seeds"); do echo "$v $s"; done; done |
+  xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
+# The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and
+# the wall time ("cost: {..., wall_seconds: W, ...}").
+forces() { sed -n 's/^  mean: {cutting: \([^,]*\), normal: \([^,]*\), side: \([^}]*\)}.*/\1,\2,\3/p' "$1" | head -1; }
+wall() { sed -n 's/^cost: .*wall_seconds: \([^,]*\),.*/\1/p' "$1"; }
+echo "variant,seed,cutting_N,normal_N,side_N,wall_s" > "$out/ensemble.csv"
+for v in $variants; do
+  for s in $(seq 1 "$seeds"); do
+    f="$out/${v}_seed$s.yaml"
+    echo "$v,$s,$(forces "$f"),$(wall "$f")" >> "$out/ensemble.csv"
+  done
+done
+awk -F, 'NR > 1 { n[$1]++; c[$1] += $3; cc[$1] += $3 * $3; m[$1] += $4; mm[$1] += $4 * $4 }
+  END { for (v in n) { mc = c[v] / n[v]; mn = m[v] / n[v];
+    sc = sqrt((cc[v] / n[v] - mc * mc) * n[v] / (n[v] - 1) / n[v]);
+    sn = sqrt((mm[v] / n[v] - mn * mn) * n[v] / (n[v] - 1) / n[v]);
+    printf "%-10s n=%d cutting %.0f +- %.0f N (s.e.), normal %.0f +- %.0f N\n", v, n[v], mc, sc, mn, sn } }' \
+  "$out/ensemble.csv"
