@@ -7,8 +7,7 @@ namespace rockdem::calibrate {
 
 double CalibrationSetup::strain_rate(double k_n, double R_n, double length, double rate) const {
   const double stretch = R_n / (k_n * radius);
-  const double omega = rate > 0.0 ? rate : dimensionless_rate;
-  return omega * stretch / (length * std::sqrt(density * radius / k_n));
+  return rate * stretch / (length * std::sqrt(density * radius / k_n));
 }
 
 LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
@@ -35,7 +34,7 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   specimen["bond_gap"] = s.bond_gap;
   auto loading = n["loading"];
   const double length = ucs ? s.ucs_height() : s.diameter();
-  loading["strain_rate"] = s.strain_rate(m.k_n, m.R_n, length, elastic ? s.elastic_rate : 0.0);
+  loading["strain_rate"] = s.strain_rate(m.k_n, m.R_n, length, rate_for(s, kind));
   loading["approach_factor"] = s.approach_factor;
   if (elastic) {
     if (!(s.elastic_strain > 0.0)) throw std::invalid_argument("elastic_strain not set");

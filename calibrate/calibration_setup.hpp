@@ -46,7 +46,10 @@ struct CalibrationSetup {
   double disc_thickness() const { return 0.5 * diameter(); }
   /// The strain rate [1/s] of a test of length `length` [m] with normal stiffness k_n [N/m]
   /// and bond strength R_n [N], at the dimensionless rate `rate` (default: dimensionless_rate).
-  double strain_rate(double k_n, double R_n, double length, double rate = 0.0) const;
+  double strain_rate(double k_n, double R_n, double length) const {
+    return strain_rate(k_n, R_n, length, dimensionless_rate);
+  }
+  double strain_rate(double k_n, double R_n, double length, double rate) const;
 };
 
 /// Which runs a laboratory configuration is for.
@@ -55,6 +58,11 @@ enum class ProbeKind {
   kStrength,  ///< UCS and Brazilian to just past the peak: all four properties
   kVerify,    ///< the full tests with the final parameters, as a user would run them
 };
+
+/// The dimensionless loading rate of the runs of one kind [-].
+inline double rate_for(const CalibrationSetup& s, ProbeKind kind) {
+  return kind == ProbeKind::kElastic ? s.elastic_rate : s.dimensionless_rate;
+}
 
 /// The UCS or Brazilian configuration for micro-parameters `micro` on packing `seed`.
 LabConfig lab_config_for(const CalibrationSetup& setup, const MicroParameters& micro,

@@ -19,8 +19,7 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
                 "rho=%.17g k_n=%.17g R_n=%.17g kernel=%d",
                 kind == ProbeKind::kElastic ? "elastic" : "strength", p.stiffness_ratio,
                 p.strength_ratio, p.friction, static_cast<unsigned long long>(seed), s.resolution,
-                s.radius_ratio, s.bond_gap, s.local_damping, s.time_step_safety,
-                kind == ProbeKind::kElastic ? s.elastic_rate : s.dimensionless_rate,
+                s.radius_ratio, s.bond_gap, s.local_damping, s.time_step_safety, rate_for(s, kind),
                 s.approach_factor, s.stop_fraction,
                 kind == ProbeKind::kElastic ? s.elastic_strain : 0.0, s.radius, s.density, m.k_n,
                 m.R_n, kernel::kResultsRevision);

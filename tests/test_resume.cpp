@@ -98,7 +98,12 @@ TEST(Resume, CalibrationKilledAtSeveralPointsEndsWithTheSameParameterFile) {
   const auto resumed = ts::run_rockdem("calibrate " + target + " -o " + out.string());
   ASSERT_EQ(resumed.exit_code, whole.exit_code) << resumed.output;
   EXPECT_EQ(lines_in(journal), total) << "no finished run may be repeated";
-  EXPECT_NE(ts::read_text(dir / "b" / "p_log.txt").find("resuming"), std::string::npos)
-      << "a resumed calibration appends to the log it continues";
+  // Restarted twice with finished runs in the journal (and once more now): each resumption
+  // wrote a "resuming" line, and appending keeps the earlier ones.
+  const std::string log = ts::read_text(dir / "b" / "p_log.txt");
+  std::size_t resumptions = 0;
+  for (auto at = log.find("resuming"); at != std::string::npos; at = log.find("resuming", at + 1))
+    ++resumptions;
+  EXPECT_GE(resumptions, 2u) << "a resumed calibration appends to the log it continues";
   EXPECT_EQ(comparable(dir / "a" / "p.yaml"), comparable(out));
 }
