@@ -104,6 +104,7 @@ int run_calibrate(const CommandLine& cl) {
   print_table(target, outcome.verified);
   for (const auto& u : outcome.unmet) std::printf("unreachable: %s\n", u.c_str());
   if (!outcome.suggestion.empty()) std::printf("model option: %s\n", outcome.suggestion.c_str());
+  if (!outcome.undetermined.empty()) std::printf("near-tie: %s\n", outcome.undetermined.c_str());
   std::printf("parameters: %s\nreport: %s\n", output.c_str(),
               (stem(output) + "_report.md").c_str());
   switch (outcome.status) {

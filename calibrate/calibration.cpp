@@ -93,10 +93,11 @@ struct ReducedProblem {
   Surrogate model;
   const CalibrationTarget* target;
   bool with_strength;
+  bool search_q;  // false: q held at fixed_log_q (elastic phase, or fixed by the target)
   double fixed_log_q;
   double operator()(const double* x) const {
     const double s = std::exp(x[0]);
-    const double q = std::exp(with_strength ? x[1] : fixed_log_q);
+    const double q = std::exp(search_q ? x[1] : fixed_log_q);
     DimensionlessMacro d{model.modulus(s), model.nu(s), 0, 0};
     double rho = 1.0;
     if (with_strength) rho = surrogate_strengths(model, *target, q, &d);
@@ -161,32 +162,37 @@ struct Proposal {
 Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
                  const CalibrationOptions& opt, bool with_strength) {
   const Surrogate model{&o};
-  const ReducedProblem reduced{model, &g, with_strength, std::log(o.point.strength_ratio)};
+  const bool search_q = with_strength && opt.strength_ratio_min < opt.strength_ratio_max;
+  const double fixed_log_q =
+      std::log(with_strength ? opt.strength_ratio_min : o.point.strength_ratio);
+  const ReducedProblem reduced{model, &g, with_strength, search_q, fixed_log_q};
   std::vector<double> lower{std::log(opt.stiffness_ratio_min)};
   std::vector<double> upper{std::log(opt.stiffness_ratio_max)};
-  if (with_strength) {
+  if (search_q) {
     lower.push_back(std::log(opt.strength_ratio_min));
     upper.push_back(std::log(opt.strength_ratio_max));
   }
   Proposal p;
   const std::vector<double> x = search(reduced, lower, upper, &p.predicted);
-  p.point = {std::exp(x[0]), with_strength ? std::exp(x[1]) : o.point.strength_ratio, g.friction};
+  const double log_q = search_q ? x[1] : fixed_log_q;
+  p.point = {std::exp(x[0]), std::exp(log_q), g.friction};
   const double r = opt.setup.radius;
   p.k_n = g.E * r / model.modulus(p.point.stiffness_ratio);
   if (!with_strength) return p;  // first_guess() sets R_n of elastic probes
   DimensionlessMacro d{model.modulus(p.point.stiffness_ratio), 0, 0, 0};
   p.rho = surrogate_strengths(model, g, p.point.strength_ratio, &d);
-  std::vector<double> params{x[0], x[1], std::log(p.k_n), std::log(p.rho)};
+  std::vector<double> params{x[0], log_q, std::log(p.k_n), std::log(p.rho)};
   ceres::Problem problem;
   auto* cost = new ceres::DynamicNumericDiffCostFunction<JointResidual, ceres::CENTRAL>(
       new JointResidual{model, &g, r});
   cost->AddParameterBlock(4);
   cost->SetNumResiduals(4);
   problem.AddResidualBlock(cost, nullptr, params.data());
-  for (int i = 0; i < 2; ++i) {
-    problem.SetParameterLowerBound(params.data(), i, lower[i]);
-    problem.SetParameterUpperBound(params.data(), i, upper[i]);
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    problem.SetParameterLowerBound(params.data(), static_cast<int>(i), lower[i]);
+    problem.SetParameterUpperBound(params.data(), static_cast<int>(i), upper[i]);
   }
+  if (!search_q) problem.SetManifold(params.data(), new ceres::SubsetManifold(4, {1}));
   ceres::Solver::Options options;
   options.max_num_iterations = 100;
   ceres::Solver::Summary summary;
@@ -237,6 +243,7 @@ class Driver {
   void elastic_phase();
   bool strength_phase();
   void describe_unreachable(const DimensionlessMacro& d, double k_n, double rho);
+  void describe_strength_ratio_family();
   void finish_verification();
 
   const CalibrationTarget& g_;
@@ -441,6 +448,44 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) "
         "or full flat joints with gapped elements (Potyondy 2012), not implemented in this "
         "version";
+  describe_strength_ratio_family();
+}
+
+// Where sigma_c/sigma_t hardly changes with q, the compromise of an unreachable target hardly
+// depends on q and the packings' noise chooses it: a near-tie the user should know of, since
+// R_T is the bonds' shear strength, which cutting loads and these four targets do not see.
+void Driver::describe_strength_ratio_family() {
+  if (!(opt_.strength_ratio_min < opt_.strength_ratio_max)) return;
+  const Surrogate model{&o_};
+  const double s = o_.point.stiffness_ratio;
+  auto strength_residuals = [&](double q) {
+    DimensionlessMacro d{model.modulus(s), model.nu(s), 0, 0};
+    const double rho = surrogate_strengths(model, g_, q, &d);
+    return residuals(d, g_.E / d.modulus, rho, 1.0, g_, true);  // r = 1: k_n in units of E r
+  };
+  const Residuals closest = strength_residuals(o_.point.strength_ratio);
+  double lo = 0.0, hi = 0.0;
+  const double lq_min = std::log(opt_.strength_ratio_min),
+               lq_max = std::log(opt_.strength_ratio_max);
+  const int steps = static_cast<int>(std::ceil((lq_max - lq_min) / 0.01));
+  for (int k = 0; k <= steps; ++k) {
+    const double lq = lq_min + (lq_max - lq_min) * k / steps;
+    const Residuals r = strength_residuals(std::exp(lq));
+    if (std::abs(r.sigma_c - closest.sigma_c) > 1.0 || std::abs(r.sigma_t - closest.sigma_t) > 1.0)
+      continue;
+    if (lo == 0.0) lo = std::exp(lq);
+    hi = std::exp(lq);
+  }
+  if (lo == 0.0 || hi < 1.05 * lo) return;
+  o_.strength_ratio_family_min = lo;
+  o_.strength_ratio_family_max = hi;
+  o_.undetermined = format(
+      "R_T/R_n is not fixed by these targets: from %.2f to %.2f the fitted curves give sigma_c "
+      "and sigma_t within one tolerance of the closest point's (R_T/R_n = %.2f), so the "
+      "packings' noise chose it; R_T, the bonds' shear strength, matters for cutting: set "
+      "strength_ratio in TARGET.yaml to choose it",
+      lo, hi, o_.point.strength_ratio);
+  say("undetermined: " + o_.undetermined);
 }
 
 void Driver::finish_verification() {
@@ -551,6 +596,8 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
 CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,
                              Journal& journal) {
   CalibrationOptions filled = options;
+  if (target.strength_ratio > 0.0)
+    filled.strength_ratio_min = filled.strength_ratio_max = target.strength_ratio;
   if (!(filled.setup.elastic_strain > 0.0))
     filled.setup.elastic_strain = 0.4 * target.sigma_c / target.E;
   return Driver(target, filled, journal).run();

@@ -80,6 +80,10 @@ struct CalibrationOutcome {
   double error_E = 0, error_nu = 0, error_sigma_c = 0, error_sigma_t = 0;
   std::vector<std::string> unmet;  ///< human-readable, one per target missed
   std::string suggestion;          ///< the model option that would reach it
+  /// Unreachable and R_T/R_n searched: the range of R_T/R_n whose fitted strengths stay
+  /// within one tolerance of the closest point's (the targets do not choose within it) [-].
+  double strength_ratio_family_min = 0, strength_ratio_family_max = 0;
+  std::string undetermined;  ///< that range in words, empty when none
   std::vector<ProbeRecord> probes;
   ResponseCurve poisson{ResponseCurve::Form::kPoisson};
   ResponseCurve modulus{ResponseCurve::Form::kModulus};

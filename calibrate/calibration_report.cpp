@@ -1,5 +1,6 @@
 #include "calibrate/calibration_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,7 +83,9 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
   const std::string stem =
       (fs::path(report_path).parent_path() / fs::path(report_path).stem()).string();
   const double s_lo = opt.stiffness_ratio_min, s_hi = opt.stiffness_ratio_max;
-  const double q_lo = opt.strength_ratio_min, q_hi = opt.strength_ratio_max;
+  // A q fixed by the target still shows the probes' q range (the first two are at 1 and 3).
+  const double q_lo = std::min(opt.strength_ratio_min, 1.0);
+  const double q_hi = std::max(opt.strength_ratio_max, 8.0);
   plot_panel(stem, "poisson", panel_csv(o, true, 0, s_lo, s_hi), "k_T / k_n",
              "nu (elastic probes)");
   plot_panel(stem, "modulus", panel_csv(o, true, 1, s_lo, s_hi), "k_T / k_n",
@@ -122,6 +125,7 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
           "(weighted least squares of the relative errors). Unmet:\n\n";
     for (const auto& u : o.unmet) md << "- " << u << "\n";
     md << "\nModel option: " << o.suggestion << ".\n\n";
+    if (!o.undetermined.empty()) md << "**Near-tie.** " << o.undetermined << ".\n\n";
   }
   md << line(
       "Cost: %d elastic probes, %d strength probes and %d verification runs (UCS + "

@@ -122,6 +122,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "sigma_t r^2/R_n" << YAML::Value << c.fit_response.tensile;
   y << YAML::EndMap << YAML::Comment("means over the fitting packings");
   emit_target(y, g);
+  if (g.strength_ratio > 0.0)
+    y << YAML::Key << "strength_ratio_fixed" << YAML::Value << g.strength_ratio
+      << YAML::Comment("R_T/R_n held by the target file, not searched");
   emit_achieved(y, "achieved", c.verified);
   y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
     << YAML::Value << c.error_E << YAML::Key << "nu" << YAML::Value << c.error_nu << YAML::Key
@@ -141,6 +144,13 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     y << YAML::Key << "closest_point" << YAML::Value
       << "the material above: the weighted least-squares compromise";
     y << YAML::Key << "model_option" << YAML::Value << c.suggestion;
+    if (!c.undetermined.empty()) {
+      y << YAML::Key << "strength_ratio_family" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "from" << YAML::Value << c.strength_ratio_family_min << YAML::Key << "to"
+        << YAML::Value << c.strength_ratio_family_max << YAML::EndMap
+        << YAML::Comment("R_T/R_n [-] at which the strengths stay within a tolerance");
+      y << YAML::Key << "undetermined" << YAML::Value << c.undetermined;
+    }
     y << YAML::EndMap;
   }
   y << YAML::Key << "cost" << YAML::Value << YAML::BeginMap;

@@ -8,7 +8,7 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
-                   "tolerance", "seeds", "verification_seeds"});
+                   "strength_ratio", "tolerance", "seeds", "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -26,6 +26,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   if (root.has("resolution")) t.resolution = root.number("resolution", Range::closed(8.0, 200.0));
   t.radius_ratio = root.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
   t.friction = root.number("friction", Range::closed(0.0, 10.0), 0.5);
+  if (root.has("strength_ratio"))
+    t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
   const io::ConfigNode tolerance = root.section("tolerance");
   tolerance.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
   t.tolerance.E = tolerance.number("E", Range::open(0.0, 1.0), 0.02);

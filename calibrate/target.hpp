@@ -30,6 +30,10 @@ struct CalibrationTarget {
   double resolution = 0;
   double radius_ratio = 1.5;  ///< r_max / r_min [-]
   double friction = 0.5;      ///< sphere-sphere friction after debonding [-]
+  /// R_T / R_n held fixed, in [1, 8] [-]; 0: searched in [1, 8]. The four targets leave it
+  /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
+  /// and it sets the bonds' shear strength, which cutting loads.
+  double strength_ratio = 0;
   TargetTolerance tolerance;
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
   /// Fresh packings the result is verified on (never one of `seeds`).

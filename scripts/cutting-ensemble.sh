@@ -6,6 +6,7 @@
 # usage: scripts/cutting-ensemble.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [SEEDS] [JOBS]
 #   variants (VARIANTS, space-separated names): default (sleeping on, sides held),
 #   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free).
+#   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut) and prints means and standard errors.
 set -euo pipefail
 rockdem=${1:-build/rockdem}
@@ -13,6 +14,8 @@ out=${2:-results/ensemble}
 seeds=${3:-8}
 jobs=${4:-2}
 variants=${VARIANTS:-default nosleep free}
+width_override=()
+[ -n "${WIDTH:-}" ] && width_override=(--set "block.width=$WIDTH")
 root=$(cd "$(dirname "$0")/.." && pwd)
 mkdir -p "$out"
 overrides() {
@@ -29,11 +32,12 @@ run_one() {  # variant seed
   [ -s "$result" ] && return 0
   # shellcheck disable=SC2046
   "$rockdem" cut "$root/cases/pick_sandstone/linear.yaml" -o "$result" --seed "$2" \
-    --set output.snapshots=0 --set output.plot=false $(overrides "$1") --threads 1 \
+    --set output.snapshots=0 --set output.plot=false $(overrides "$1") $WIDTH_SET --threads 1 \
     > "$out/$1_seed$2.log" 2>&1
 }
 export -f run_one overrides
-export rockdem out root
+WIDTH_SET="${width_override[*]:-}"
+export rockdem out root WIDTH_SET
 for v in $variants; do for s in $(seq 1 "$seeds"); do echo "$v $s"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
 # The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and

@@ -109,6 +109,55 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   EXPECT_EQ(again.verified.sigma_t.mean, out.verified.sigma_t.mean);
 }
 
+// An unreachable target (the sandstone's sigma_c/sigma_t = 10.6; the plain model gives ~5):
+// the closest point, the unmet strength ratio and the range of R_T/R_n the targets leave
+// open; then the same target with R_T/R_n fixed by the target file, which every strength
+// proposal and the result must keep. Small specimens (8 across) on one packing at the default
+// rate, one elastic round; the second calibration reuses the first one's elastic and initial
+// strength probes.
+TEST(Calibration, UnreachableTargetReportsTheOpenStrengthRatioAndAFixedOneIsKept) {
+  CalibrationOptions options;
+  CalibrationSetup& s = options.setup;
+  s.radius = 1e-3;
+  s.resolution = 8;
+  s.density = 2500;
+  options.fit_seeds = {7};
+  options.verify_seeds = {8};
+  options.max_elastic_rounds = 1;  // nu need not be met closely here
+  CalibrationTarget target;
+  target.rock = "unreachable";
+  target.E = 18.69e9;
+  target.nu = 0.23;
+  target.sigma_c = 127e6;
+  target.sigma_t = 12e6;
+  target.density = s.density;
+  const auto dir = ts::scratch("unreachable");
+  Journal journal((dir / "params.yaml.journal").string());
+  const CalibrationOutcome searched = calibrate(target, options, journal);
+  EXPECT_EQ(searched.status, CalibrationStatus::kUnreachable);
+  bool ratio_named = false;
+  for (const auto& u : searched.unmet) ratio_named |= u.find("sigma_c/sigma_t") == 0;
+  EXPECT_TRUE(ratio_named);
+  EXPECT_FALSE(searched.undetermined.empty());
+  EXPECT_LE(searched.strength_ratio_family_min, searched.point.strength_ratio * (1 + 1e-9));
+  EXPECT_GE(searched.strength_ratio_family_max, searched.point.strength_ratio * (1 - 1e-9));
+  EXPECT_GT(searched.strength_ratio_family_max, 1.05 * searched.strength_ratio_family_min);
+
+  target.strength_ratio = 2.0;
+  const CalibrationOutcome fixed = calibrate(target, options, journal);
+  EXPECT_EQ(fixed.status, CalibrationStatus::kUnreachable);
+  EXPECT_DOUBLE_EQ(fixed.point.strength_ratio, 2.0);
+  EXPECT_NEAR(fixed.micro.R_T / fixed.micro.R_n, 2.0, 1e-12);
+  EXPECT_TRUE(fixed.undetermined.empty());
+  for (const auto& p : fixed.probes)
+    if (p.kind == ProbeKind::kStrength && p.round > 0) {
+      EXPECT_DOUBLE_EQ(p.point.strength_ratio, 2.0);
+    }
+  EXPECT_NEAR(fixed.point.stiffness_ratio / searched.point.stiffness_ratio, 1.0, 1e-3);
+  EXPECT_GT(fixed.simulated_tests, 0);
+  EXPECT_LT(fixed.simulated_tests, fixed.laboratory_tests);  // elastic probes came from the journal
+}
+
 TEST(Calibration, BadTargetsExitWithCode2AndWriteNothing) {
   const auto dir = ts::scratch("calibrate-bad");
   const struct {

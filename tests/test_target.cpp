@@ -40,6 +40,8 @@ TEST(Target, OptionalKeys) {
   EXPECT_DOUBLE_EQ(t.tolerance.E, 0.01);
   EXPECT_DOUBLE_EQ(t.tolerance.nu, 0.005);
   EXPECT_EQ(t.seeds, (std::vector<std::uint64_t>{4, 5}));
+  EXPECT_EQ(t.strength_ratio, 0.0);
+  EXPECT_DOUBLE_EQ(read(kGood + "strength_ratio: 2.5\n").strength_ratio, 2.5);
 }
 
 TEST(Target, BadTargetsNameTheKey) {
@@ -57,6 +59,7 @@ TEST(Target, BadTargetsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(kGood + "resolution: 2\n").find("resolution"), std::string::npos);
   EXPECT_NE(error_of(kGood + "seeds: [1, x]\n").find("'seeds'"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "strength_ratio: 9\n").find("'strength_ratio'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);
   EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 2 MPa}\ndensity: 1\n")
