@@ -38,13 +38,14 @@ std::string usage(const std::string& command) {
            common;
   if (command == "bench")
     return "usage: rockdem bench [--sizes N,N,..] [--threads N,N,..] [--steps N] [--shuffled]\n"
-           "                    [--skips] [-o RESULT.yaml]\n"
+           "                    [--morton] [--skips] [-o RESULT.yaml]\n"
            "       rockdem bench CONFIG.yaml [--set key=value ...] [--threads N]\n"
            "Without a config: times the bonded kernel on elastically loaded sandstone cylinders\n"
            "(default 5,000, 20,000 and 100,000 spheres on 1 and 2 threads, 2,000 steps each):\n"
            "particle-steps and bond-steps per second, time per pass, memory per particle, and\n"
            "the memory bandwidth (STREAM triad); writes results/kernel_bench.yaml.\n"
            "  --shuffled         also time each size with the spheres in random memory order\n"
+           "  --morton           also time each size with the spheres in Morton (Z-curve) order\n"
            "  --skips            also time each size rebuilding the neighbour lists every step\n"
            "With a config: runs that UCS to post-peak and reports the whole-test time.\n" +
            common;
@@ -151,6 +152,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.bench_steps = parse_long("--steps", value("--steps"), 1, 100000000);
     } else if (a == "--shuffled" && c.command == "bench") {
       c.bench_shuffled = true;
+    } else if (a == "--morton" && c.command == "bench") {
+      c.bench_morton = true;
     } else if (a == "--skips" && c.command == "bench") {
       c.bench_skips = true;
     } else if (a == "--threads" && c.command == "bench") {

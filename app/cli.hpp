@@ -19,6 +19,7 @@ struct CommandLine {
   std::string bench_threads;    ///< bench --threads N,N,...
   long bench_steps = 0;         ///< bench --steps N (0: the default)
   bool bench_shuffled = false;  ///< bench --shuffled: also time a shuffled particle order
+  bool bench_morton = false;    ///< bench --morton: also time spheres in Morton (Z-curve) order
   bool bench_skips = false;     ///< bench --skips: also time without the skipped rebuilds
   std::string restart;          ///< cut --restart CHECKPOINT.h5
   bool help = false;

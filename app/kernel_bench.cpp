@@ -33,26 +33,38 @@ constexpr double kBenchStrain = 5e-4;
 struct BenchRun {
   long particles = 0, bonds = 0, contacts_touching = 0, steps = 0;
   int threads = 1;
-  bool spatial_order = true;
+  calibrate::ParticleOrder order = calibrate::ParticleOrder::kCellSlabs;
   std::string variant;  // what a comparison run does differently
   double seconds = 0, setup_seconds = 0, memory_bytes = 0;
   kernel::PassSeconds passes;
   double checksum = 0;  // sum of final positions: equal across thread counts if deterministic
 };
 
-calibrate::LabConfig bench_config(long particles, bool spatial_order) {
+const char* order_name(calibrate::ParticleOrder order) {
+  switch (order) {
+    case calibrate::ParticleOrder::kCellSlabs:
+      return "spatial";
+    case calibrate::ParticleOrder::kMorton:
+      return "morton";
+    case calibrate::ParticleOrder::kShuffled:
+      return "shuffled";
+  }
+  return "spatial";
+}
+
+calibrate::LabConfig bench_config(long particles, calibrate::ParticleOrder order) {
   io::ConfigNode root(YAML::Load(kSpecimen), "<built-in kernel bench>", "");
   auto c = calibrate::read_lab_config(root, calibrate::LabTest::kUcs);
   const double at_default = calibrate::estimate_particle_count(c.specimen);
   c.specimen.radius *= std::cbrt(at_default / static_cast<double>(particles));
-  c.specimen.spatial_order = spatial_order;
+  c.specimen.order = order;
   return c;
 }
 
-BenchRun run_one(long particles, int threads, bool spatial_order, long steps,
+BenchRun run_one(long particles, int threads, calibrate::ParticleOrder order, long steps,
                  bool always_rebuild = false) {
   omp_set_num_threads(threads);
-  auto c = bench_config(particles, spatial_order);
+  auto c = bench_config(particles, order);
   c.kernel.always_rebuild = always_rebuild;
   const auto t0 = std::chrono::steady_clock::now();
   calibrate::LabResult result;
@@ -71,15 +83,21 @@ BenchRun run_one(long particles, int threads, bool spatial_order, long steps,
   r.contacts_touching = sim.touching_contacts();
   r.steps = steps;
   r.threads = threads;
-  r.spatial_order = spatial_order;
+  r.order = order;
   r.variant = always_rebuild ? "rebuild every step" : "";
   r.seconds = std::chrono::duration<double>(t2 - t1).count();
   r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
   r.memory_bytes = static_cast<double>(sim.memory_bytes());
   const auto& after = sim.pass_seconds();
-  r.passes = {after.rebuild - before.rebuild,   after.bonds - before.bonds,
-              after.contacts - before.contacts, after.gather - before.gather,
-              after.walls - before.walls,       after.integrate - before.integrate};
+  // Field by field: PassSeconds grew a tools pass once, and a positional initialiser had
+  // silently moved the integrate time into it.
+  r.passes.rebuild = after.rebuild - before.rebuild;
+  r.passes.bonds = after.bonds - before.bonds;
+  r.passes.contacts = after.contacts - before.contacts;
+  r.passes.gather = after.gather - before.gather;
+  r.passes.walls = after.walls - before.walls;
+  r.passes.tools = after.tools - before.tools;
+  r.passes.integrate = after.integrate - before.integrate;
   for (const auto& x : sim.particles().position) r.checksum += x.sum();
   return r;
 }
@@ -123,7 +141,7 @@ void emit_run(YAML::Emitter& y, const BenchRun& r) {
   y << YAML::Key << "particles" << YAML::Value << r.particles;
   y << YAML::Key << "bonds" << YAML::Value << r.bonds;
   y << YAML::Key << "threads" << YAML::Value << r.threads;
-  y << YAML::Key << "order" << YAML::Value << (r.spatial_order ? "spatial" : "shuffled");
+  y << YAML::Key << "order" << YAML::Value << order_name(r.order);
   if (!r.variant.empty()) y << YAML::Key << "variant" << YAML::Value << r.variant;
   y << YAML::Key << "steps" << YAML::Value << r.steps;
   y << YAML::Key << "seconds" << YAML::Value << r.seconds;
@@ -158,8 +176,8 @@ int run_kernel_bench(const CommandLine& cl) {
     const double ps = static_cast<double>(r.particles) * static_cast<double>(r.steps);
     auto ns = [&](double s) { return 1e9 * s / ps; };
     std::printf("%9ld %9ld %7d %8s %9.2f %12.3g %12.3g %8.0f  %.1f %.1f %.1f %.1f %.1f %.1f %s\n",
-                r.particles, r.bonds, r.threads, r.spatial_order ? "spatial" : "shuffled",
-                r.seconds, ps / r.seconds, static_cast<double>(r.bonds) * r.steps / r.seconds,
+                r.particles, r.bonds, r.threads, order_name(r.order), r.seconds, ps / r.seconds,
+                static_cast<double>(r.bonds) * r.steps / r.seconds,
                 r.memory_bytes / static_cast<double>(r.particles), ns(r.passes.bonds),
                 ns(r.passes.contacts), ns(r.passes.gather), ns(r.passes.walls),
                 ns(r.passes.integrate), ns(r.passes.rebuild), r.variant.c_str());
@@ -168,17 +186,28 @@ int run_kernel_bench(const CommandLine& cl) {
   for (long n : sizes) {
     const std::size_t first = runs.size();
     for (long t : threads) {
-      runs.push_back(run_one(n, static_cast<int>(t), true, steps));
+      runs.push_back(run_one(n, static_cast<int>(t), calibrate::ParticleOrder::kCellSlabs, steps));
       print(runs.back());
       if (runs.back().checksum != runs[first].checksum)
         std::printf("bench: WARNING: %ld threads changed the result\n", t);
     }
+    if (cl.bench_morton) {  // another order sums in another order: compare among themselves
+      const std::size_t first_morton = runs.size();
+      for (long t : threads) {
+        runs.push_back(run_one(n, static_cast<int>(t), calibrate::ParticleOrder::kMorton, steps));
+        print(runs.back());
+        if (runs.back().checksum != runs[first_morton].checksum)
+          std::printf("bench: WARNING: %ld threads changed the result\n", t);
+      }
+    }
     if (cl.bench_shuffled) {
-      runs.push_back(run_one(n, static_cast<int>(threads.front()), false, steps));
+      runs.push_back(run_one(n, static_cast<int>(threads.front()),
+                             calibrate::ParticleOrder::kShuffled, steps));
       print(runs.back());
     }
     if (cl.bench_skips) {  // what skipping the neighbour search while nothing moves saves
-      runs.push_back(run_one(n, static_cast<int>(threads.front()), true, steps, true));
+      runs.push_back(run_one(n, static_cast<int>(threads.front()),
+                             calibrate::ParticleOrder::kCellSlabs, steps, true));
       print(runs.back());
       if (runs.back().checksum != runs[first].checksum)
         std::printf("bench: WARNING: rebuilding every step changed the result\n");

@@ -84,7 +84,10 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
   c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
   c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
-  c.spatial_order = s.text("order", {"spatial", "shuffled"}, "spatial") == "spatial";
+  const std::string order = s.text("order", {"spatial", "morton", "shuffled"}, "spatial");
+  c.order = order == "morton"     ? ParticleOrder::kMorton
+            : order == "shuffled" ? ParticleOrder::kShuffled
+                                  : ParticleOrder::kCellSlabs;
   return c;
 }
 

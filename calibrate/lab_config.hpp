@@ -28,6 +28,8 @@ struct MaterialConfig {
 
 enum class PackingKind { kRandom, kSimpleCubic, kFile };
 
+enum class ParticleOrder { kCellSlabs, kMorton, kShuffled };
+
 struct SpecimenConfig {
   PackingKind packing = PackingKind::kRandom;
   std::string file;           ///< packing: file, 'x y z r' rows [m]
@@ -37,9 +39,11 @@ struct SpecimenConfig {
   std::uint64_t seed = 1;
   double bond_gap = 0.1;         ///< bond pairs whose gap <= bond_gap x mean pair radius [-]
   double solid_fraction = 0.61;  ///< target 1 - porosity of random packings [-]
-  /// Spheres are stored in cell order so that neighbours sit close in memory; false shuffles
-  /// them (seeded), which only benchmarks use, to measure what the ordering is worth.
-  bool spatial_order = true;
+  /// Memory order of the spheres (`specimen.order`): `spatial` (default) sorts them by cells
+  /// in slabs (z, then y, then x) so that neighbours sit close in memory; `morton` along a
+  /// Z-order curve of the same cells; `shuffled` (seeded) is the worst case, which only
+  /// benchmarks use to measure what the ordering is worth.
+  ParticleOrder order = ParticleOrder::kCellSlabs;
 };
 
 struct LoadingConfig {

@@ -3,11 +3,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 #include "io/errors.hpp"
 
@@ -35,25 +38,68 @@ void shuffle(Packing& p, std::uint64_t seed) {
   p = std::move(shuffled);
 }
 
-void sort_spatially(Packing& p) {
-  if (p.size() < 2) return;
-  const double cell = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
-  Vec3 lo = p.position[0];
-  for (const auto& x : p.position) lo = lo.cwiseMin(x);
-  std::vector<std::array<long, 3>> key(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int d = 0; d < 3; ++d) key[i][d] = static_cast<long>((p.position[i][d] - lo[d]) / cell);
-  std::vector<std::size_t> order(p.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::tie(key[a][2], key[a][1], key[a][0]) < std::tie(key[b][2], key[b][1], key[b][0]);
-  });
+namespace {
+
+void reorder(Packing& p, const std::vector<std::size_t>& order) {
   Packing sorted;
   for (std::size_t i : order) {
     sorted.position.push_back(p.position[i]);
     sorted.radius.push_back(p.radius[i]);
   }
   p = std::move(sorted);
+}
+
+// Integer cell coordinates of each sphere in cells of 2 r_max.
+std::vector<std::array<std::uint64_t, 3>> cell_keys(const Packing& p) {
+  const double cell = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
+  Vec3 lo = p.position[0];
+  for (const auto& x : p.position) lo = lo.cwiseMin(x);
+  std::vector<std::array<std::uint64_t, 3>> key(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      key[i][d] = static_cast<std::uint64_t>((p.position[i][d] - lo[d]) / cell);
+  return key;
+}
+
+// Spreads the low 21 bits of v to every third bit.
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+template <class Less>
+void sort_by(Packing& p, Less less) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), less);
+  reorder(p, order);
+}
+
+}  // namespace
+
+std::uint64_t morton_code(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+  return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
+}
+
+void sort_spatially(Packing& p) {
+  if (p.size() < 2) return;
+  const auto key = cell_keys(p);
+  sort_by(p, [&](std::size_t a, std::size_t b) {
+    return std::tie(key[a][2], key[a][1], key[a][0]) < std::tie(key[b][2], key[b][1], key[b][0]);
+  });
+}
+
+void sort_morton(Packing& p) {
+  if (p.size() < 2) return;
+  const auto key = cell_keys(p);
+  std::vector<std::uint64_t> code(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) code[i] = morton_code(key[i][0], key[i][1], key[i][2]);
+  sort_by(p, [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
 }
 
 namespace {
@@ -117,10 +163,17 @@ Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file)
   for (auto& r : unit.radius) r *= c.radius;
   s.packing = std::move(unit);
   s.container = c.container;
-  if (c.spatial_order)
-    sort_spatially(s.packing);
-  else
-    shuffle(s.packing, c.seed);
+  switch (c.order) {
+    case ParticleOrder::kCellSlabs:
+      sort_spatially(s.packing);
+      break;
+    case ParticleOrder::kMorton:
+      sort_morton(s.packing);
+      break;
+    case ParticleOrder::kShuffled:
+      shuffle(s.packing, c.seed);
+      break;
+  }
   return s;
 }
 

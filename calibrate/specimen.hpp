@@ -29,8 +29,14 @@ std::string memory_problem(double particles);
 /// would not fit in memory, naming the config file and key.
 Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file);
 
-/// Reorders spheres along a cell-ordered curve so neighbours sit close in memory.
+/// Reorders spheres by cells of 2 r_max in slabs (z, y, x) so neighbours sit close in memory.
 void sort_spatially(Packing& p);
+/// Reorders spheres along a Morton (Z-order) curve through the same cells: neighbours in all
+/// three directions stay closer in memory than in slabs, which matters once the specimen is
+/// far larger than the caches.
+void sort_morton(Packing& p);
+/// The Z-order index of integer cell coordinates (the low 21 bits of each) [-].
+std::uint64_t morton_code(std::uint64_t x, std::uint64_t y, std::uint64_t z);
 /// Puts the spheres in a seeded random order (the worst case for caches; benchmarks only).
 void shuffle(Packing& p, std::uint64_t seed);
 

@@ -172,3 +172,34 @@ TEST(Packing, BadPackingFilesNameTheLine) {
   EXPECT_THROW(read_packing_text((dir / "neg.txt").string()), io::InputError);
   EXPECT_THROW(read_packing_text((dir / "missing.txt").string()), io::InputError);
 }
+
+TEST(Packing, MortonOrderInterleavesCellBitsAndKeepsEverySphere) {
+  EXPECT_EQ(morton_code(1, 0, 0), 1u);
+  EXPECT_EQ(morton_code(0, 1, 0), 2u);
+  EXPECT_EQ(morton_code(0, 0, 1), 4u);
+  EXPECT_EQ(morton_code(3, 3, 3), 63u);
+  EXPECT_EQ(morton_code(5, 0, 0), 0b1000001u);
+  EXPECT_EQ(morton_code(1u << 20, 0, 0), 1ull << 60);
+  // A 4 x 4 x 4 grid of spheres in cells of 2 r_max, stored in reverse: the Z-curve visits
+  // each 2 x 2 x 2 block of cells before the next, so the first eight are the corner block.
+  Packing p;
+  for (int k = 3; k >= 0; --k)
+    for (int j = 3; j >= 0; --j)
+      for (int i = 3; i >= 0; --i) {
+        p.position.push_back(Vec3(i + 0.5, j + 0.5, k + 0.5) * 2e-3);
+        p.radius.push_back(1e-3);
+      }
+  Packing sorted = p;
+  sort_morton(sorted);
+  ASSERT_EQ(sorted.size(), p.size());
+  for (std::size_t n = 0; n < 8; ++n) EXPECT_LT(sorted.position[n].maxCoeff(), 4e-3) << n;
+  EXPECT_TRUE(sorted.position[0].isApprox(Vec3(1e-3, 1e-3, 1e-3)));
+  EXPECT_TRUE(sorted.position[1].isApprox(Vec3(3e-3, 1e-3, 1e-3)));
+  EXPECT_TRUE(sorted.position[2].isApprox(Vec3(1e-3, 3e-3, 1e-3)));
+  double sum_before = 0, sum_after = 0;
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    sum_before += p.position[n].x() + 10 * p.position[n].y() + 100 * p.position[n].z();
+    sum_after += sorted.position[n].x() + 10 * sorted.position[n].y() + 100 * sorted.position[n].z();
+  }
+  EXPECT_NEAR(sum_after, sum_before, 1e-12);
+}
