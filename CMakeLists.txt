@@ -18,11 +18,14 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(GTest REQUIRED)
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE ROCKDEM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ROCKDEM_COMMIT)
-  set(ROCKDEM_COMMIT "unknown")
-endif()
+# The commit stamp of results (provenance) is taken at build time, not at configure time: a
+# build folder configured once and rebuilt after later commits would otherwise name the old one.
+set(ROCKDEM_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/rockdem_commit.hpp)
+add_custom_target(rockdem_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${ROCKDEM_COMMIT_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_commit_header.cmake
+  BYPRODUCTS ${ROCKDEM_COMMIT_HEADER}
+  COMMENT "Commit stamp")
 
 set(ROCKDEM_WARNINGS -Wall -Wextra)
 
@@ -92,10 +95,11 @@ add_library(rockdem_calibrate STATIC
   calibrate/calibration.cpp
   calibrate/params_file.cpp
   calibrate/calibration_report.cpp)
-target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR}
+                                                    ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rockdem_calibrate PUBLIC rockdem_io ${NLOPT_LIBRARIES} Ceres::ceres)
-target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}"
-                                                    ROCKDEM_COMMIT="${ROCKDEM_COMMIT}")
+target_compile_definitions(rockdem_calibrate PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}")
+add_dependencies(rockdem_calibrate rockdem_commit_header)
 target_compile_options(rockdem_calibrate PRIVATE ${ROCKDEM_WARNINGS})
 
 add_library(rockdem_cutting STATIC

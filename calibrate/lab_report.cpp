@@ -13,6 +13,7 @@
 #include "io/particle_snapshot.hpp"
 #include "io/plot.hpp"
 #include "io/timestamp.hpp"
+#include "rockdem_commit.hpp"  // generated at build time
 
 namespace rockdem::calibrate {
 namespace {

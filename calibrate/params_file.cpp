@@ -9,6 +9,7 @@
 #include "calibrate/lab_report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/timestamp.hpp"
+#include "rockdem_commit.hpp"  // generated at build time
 
 namespace rockdem::calibrate {
 namespace {
