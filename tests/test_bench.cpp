@@ -10,9 +10,8 @@
 TEST(Bench, KernelBenchIsDeterministicAcrossThreads) {
   const auto dir = ts::scratch("kernel-bench");
   const auto out = dir / "bench.yaml";
-  const auto r =
-      ts::run_rockdem("bench --sizes 600 --threads 1,2 --steps 50 --skips --morton -o " +
-                      out.string());
+  const auto r = ts::run_rockdem("bench --sizes 600 --threads 1,2 --steps 50 --skips --morton -o " +
+                                 out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("WARNING"), std::string::npos) << r.output;
   const YAML::Node runs = YAML::LoadFile(out.string())["kernel_bench"];

@@ -57,6 +57,19 @@ TEST(ResponseCurve, FewPointsMoveOnlyTheScale) {
   EXPECT_NEAR(modulus(0.5) / modulus.coefficients()[0], shape_at_half, 1e-12);
 }
 
+namespace {
+// Small specimens of 1 mm spheres, `resolution` across, fitted on packing 7 alone.
+CalibrationOptions small_calibration(double resolution, std::uint64_t verify_seed) {
+  CalibrationOptions options;
+  options.setup.radius = 1e-3;
+  options.setup.resolution = resolution;
+  options.setup.density = 2500;
+  options.fit_seeds = {7};
+  options.verify_seeds = {verify_seed};
+  return options;
+}
+}  // namespace
+
 // Round trip: pick micro-parameters, simulate their macro properties, calibrate from those,
 // and recover them. Small specimens (10 particles across) and one packing at a dimensionless
 // rate of 4e-3 (the default until stop 13), so it runs in about a minute and a half; fitting
@@ -65,14 +78,9 @@ TEST(ResponseCurve, FewPointsMoveOnlyTheScale) {
 // parameters: small specimens are more rate-sensitive than the full-size ones the default
 // was chosen on.)
 TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
-  CalibrationOptions options;
+  CalibrationOptions options = small_calibration(10, 7);
   CalibrationSetup& s = options.setup;
-  s.radius = 1e-3;
-  s.resolution = 10;
-  s.density = 2500;
   s.dimensionless_rate = 4e-3;
-  options.fit_seeds = {7};
-  options.verify_seeds = {7};
   const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
   const auto dir = ts::scratch("round-trip");
   Journal journal((dir / "params.yaml.journal").string());
@@ -116,13 +124,8 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
 // rate, one elastic round; the second calibration reuses the first one's elastic and initial
 // strength probes.
 TEST(Calibration, UnreachableTargetReportsTheOpenStrengthRatioAndAFixedOneIsKept) {
-  CalibrationOptions options;
-  CalibrationSetup& s = options.setup;
-  s.radius = 1e-3;
-  s.resolution = 8;
-  s.density = 2500;
-  options.fit_seeds = {7};
-  options.verify_seeds = {8};
+  CalibrationOptions options = small_calibration(8, 8);
+  const CalibrationSetup& s = options.setup;
   options.max_elastic_rounds = 1;  // nu need not be met closely here
   CalibrationTarget target;
   target.rock = "unreachable";

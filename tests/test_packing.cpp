@@ -199,7 +199,8 @@ TEST(Packing, MortonOrderInterleavesCellBitsAndKeepsEverySphere) {
   double sum_before = 0, sum_after = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
     sum_before += p.position[n].x() + 10 * p.position[n].y() + 100 * p.position[n].z();
-    sum_after += sorted.position[n].x() + 10 * sorted.position[n].y() + 100 * sorted.position[n].z();
+    sum_after +=
+        sorted.position[n].x() + 10 * sorted.position[n].y() + 100 * sorted.position[n].z();
   }
   EXPECT_NEAR(sum_after, sum_before, 1e-12);
 }
