@@ -7,7 +7,7 @@
 rock:
   params: ../../data/params/sandstone.yaml   # calibrated by `rockdem calibrate` (make run)
   radius: 2.0 mm        # coarser than the calibration's 1.79 mm: Huang's scaling keeps E, nu, strengths
-block: {length: 130 mm, width: 80 mm, height: 40 mm, seed: 1, fixed_layer: 2}
+block: {length: 130 mm, width: 150 mm, height: 40 mm, seed: 1, fixed_layer: 2}  # held sides neutral from ~150 mm (docs/cutting.md, "Stop 14")
 tool:
   type: pick
   cone_angle: 80 deg
