@@ -184,22 +184,20 @@ int run_kernel_bench(const CommandLine& cl) {
     std::fflush(stdout);
   };
   for (long n : sizes) {
-    const std::size_t first = runs.size();
-    for (long t : threads) {
-      runs.push_back(run_one(n, static_cast<int>(t), calibrate::ParticleOrder::kCellSlabs, steps));
-      print(runs.back());
-      if (runs.back().checksum != runs[first].checksum)
-        std::printf("bench: WARNING: %ld threads changed the result\n", t);
-    }
-    if (cl.bench_morton) {  // another order sums in another order: compare among themselves
-      const std::size_t first_morton = runs.size();
+    // Each order on every thread count; another order sums in another order, so the
+    // thread counts are compared within one order.
+    auto time_on_each_thread_count = [&](calibrate::ParticleOrder order) {
+      const std::size_t first = runs.size();
       for (long t : threads) {
-        runs.push_back(run_one(n, static_cast<int>(t), calibrate::ParticleOrder::kMorton, steps));
+        runs.push_back(run_one(n, static_cast<int>(t), order, steps));
         print(runs.back());
-        if (runs.back().checksum != runs[first_morton].checksum)
+        if (runs.back().checksum != runs[first].checksum)
           std::printf("bench: WARNING: %ld threads changed the result\n", t);
       }
-    }
+      return first;
+    };
+    const std::size_t first = time_on_each_thread_count(calibrate::ParticleOrder::kCellSlabs);
+    if (cl.bench_morton) time_on_each_thread_count(calibrate::ParticleOrder::kMorton);
     if (cl.bench_shuffled) {
       runs.push_back(run_one(n, static_cast<int>(threads.front()),
                              calibrate::ParticleOrder::kShuffled, steps));
