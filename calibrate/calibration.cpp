@@ -227,6 +227,10 @@ class Driver {
 
  private:
   std::vector<ProbeResult> probe(const MicroParameters& m, ProbeKind kind, int round);
+  std::vector<std::vector<ProbeResult>> probe_all(const std::vector<MicroParameters>& points,
+                                                  ProbeKind kind, int round);
+  void record_probe(const MicroParameters& m, ProbeKind kind, int round,
+                    const std::vector<ProbeResult>& runs);
   MicroParameters micro_at(const DimensionlessMicro& p, double k_n, double rho) const {
     const double r2 = opt_.setup.radius * opt_.setup.radius;
     return {k_n, p.stiffness_ratio * k_n, rho * r2, p.strength_ratio * rho * r2, p.friction};
@@ -244,6 +248,14 @@ class Driver {
   bool strength_phase();
   void describe_unreachable(const DimensionlessMacro& d, double k_n, double rho);
   void describe_strength_ratio_family();
+  // Visits R_T/R_n over its search box on an even grid of ~1 % steps in log q, both ends included.
+  template <class Visit>
+  void for_each_strength_ratio(Visit visit) const {
+    const double lq_min = std::log(opt_.strength_ratio_min),
+                 lq_max = std::log(opt_.strength_ratio_max);
+    const int steps = std::max(1, static_cast<int>(std::ceil((lq_max - lq_min) / 0.01)));
+    for (int k = 0; k <= steps; ++k) visit(std::exp(lq_min + (lq_max - lq_min) * k / steps));
+  }
   void finish_verification();
 
   const CalibrationTarget& g_;
@@ -273,20 +285,36 @@ class Driver {
 };
 
 std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind, int round) {
-  const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
+  return probe_all({m}, kind, round).front();
+}
+
+// Every (point, packing) pair of the batch goes into one balanced set of runs, so that a batch
+// of several points leaves no thread idle between points; the bookkeeping stays in point order.
+std::vector<std::vector<ProbeResult>> Driver::probe_all(const std::vector<MicroParameters>& points,
+                                                        ProbeKind kind, int round) {
   const auto& seeds = opt_.fit_seeds;
-  std::vector<ProbeResult> runs(seeds.size());
-  run_balanced(seeds.size(), [&](std::size_t i) {
-    runs[i] = run_probe(opt_.setup, m, seeds[i], kind, journal_);
+  std::vector<std::vector<ProbeResult>> runs(points.size(), std::vector<ProbeResult>(seeds.size()));
+  run_balanced(points.size() * seeds.size(), [&](std::size_t job) {
+    const std::size_t j = job / seeds.size(), i = job % seeds.size();
+    const MicroParameters& m = points[j];
+    ProbeResult& run = runs[j][i];
+    run = run_probe(opt_.setup, m, seeds[i], kind, journal_);
 #pragma omp critical(calibration_progress)
-    say(format(
-        "%s s=%.4f q=%.3f seed %llu: E r/k_n %.4f, nu %.4f, sigma_c r2/R_n %.4f, "
-        "sigma_t r2/R_n %.4f (%s %.1f s)",
-        kind == ProbeKind::kElastic ? "elastic " : "strength", p.stiffness_ratio, p.strength_ratio,
-        static_cast<unsigned long long>(seeds[i]), runs[i].response.modulus,
-        runs[i].response.poisson, runs[i].response.compressive, runs[i].response.tensile,
-        runs[i].from_journal ? "journal," : "ran", runs[i].seconds));
+    say(
+        format("%s s=%.4f q=%.3f seed %llu: E r/k_n %.4f, nu %.4f, sigma_c r2/R_n %.4f, "
+               "sigma_t r2/R_n %.4f (%s %.1f s)",
+               kind == ProbeKind::kElastic ? "elastic " : "strength", m.k_T / m.k_n, m.R_T / m.R_n,
+               static_cast<unsigned long long>(seeds[i]), run.response.modulus,
+               run.response.poisson, run.response.compressive, run.response.tensile,
+               run.from_journal ? "journal," : "ran", run.seconds));
   });
+  for (std::size_t j = 0; j < points.size(); ++j) record_probe(points[j], kind, round, runs[j]);
+  return runs;
+}
+
+void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
+                          const std::vector<ProbeResult>& runs) {
+  const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   for (const auto& r : runs) {
     o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : 2;
     o_.simulated_tests += r.dem_runs;
@@ -296,7 +324,6 @@ std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind,
     if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r});
   }
   o_.probes.push_back({kind, p, mean_of(runs), round, m.R_n / (m.k_n * opt_.setup.radius)});
-  return runs;
 }
 
 void Driver::refit() {
@@ -336,8 +363,9 @@ void Driver::elastic_phase() {
   // A typical E r/k_n over sigma_t r^2/R_n of bonded spheres (docs/scaling.md): the first
   // guess of the breaking stretch, refined by every strength probe.
   o_.stretch_reference = 4.0 * g_.sigma_t / g_.E;
-  for (double s : {0.05, 0.2, 0.8})
-    probe(first_guess({s, 1.0, g_.friction}), ProbeKind::kElastic, 0);
+  probe_all({first_guess({0.05, 1.0, g_.friction}), first_guess({0.2, 1.0, g_.friction}),
+             first_guess({0.8, 1.0, g_.friction})},
+            ProbeKind::kElastic, 0);
   refit();
   for (int round = 1; round <= opt_.max_elastic_rounds; ++round) {
     const Proposal p = propose(o_, g_, opt_, false);
@@ -354,7 +382,8 @@ void Driver::elastic_phase() {
 // Returns true when the proposal met the acceptance on the fitting packings.
 bool Driver::strength_phase() {
   const double s = o_.point.stiffness_ratio;
-  for (double q : {1.0, 3.0}) probe(first_guess({s, q, g_.friction}), ProbeKind::kStrength, 0);
+  probe_all({first_guess({s, 1.0, g_.friction}), first_guess({s, 3.0, g_.friction})},
+            ProbeKind::kStrength, 0);
   refit();
   double best = 1e300;
   const double r = opt_.setup.radius;
@@ -420,11 +449,10 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
   note("sigma_t", d.tensile * rho, g_.sigma_t, res.sigma_t, g_.tolerance.sigma_t, true, "MPa", 1e6);
   // The strength ratio is what the plain model cannot stretch: say how far it goes.
   double best_ratio = 0.0, best_q = 1.0;
-  for (double lq = std::log(opt_.strength_ratio_min); lq <= std::log(opt_.strength_ratio_max);
-       lq += 0.01) {
-    const double ratio = o_.compressive(std::exp(lq)) / o_.tensile(std::exp(lq));
-    if (ratio > best_ratio) best_ratio = ratio, best_q = std::exp(lq);
-  }
+  for_each_strength_ratio([&](double q) {
+    const double ratio = o_.compressive(q) / o_.tensile(q);
+    if (ratio > best_ratio) best_ratio = ratio, best_q = q;
+  });
   const double target_ratio = g_.sigma_c / g_.sigma_t;
   if (std::abs(d.compressive / d.tensile / target_ratio - 1.0) >
       g_.tolerance.sigma_c + g_.tolerance.sigma_t)
@@ -465,17 +493,13 @@ void Driver::describe_strength_ratio_family() {
   };
   const Residuals closest = strength_residuals(o_.point.strength_ratio);
   double lo = 0.0, hi = 0.0;
-  const double lq_min = std::log(opt_.strength_ratio_min),
-               lq_max = std::log(opt_.strength_ratio_max);
-  const int steps = static_cast<int>(std::ceil((lq_max - lq_min) / 0.01));
-  for (int k = 0; k <= steps; ++k) {
-    const double lq = lq_min + (lq_max - lq_min) * k / steps;
-    const Residuals r = strength_residuals(std::exp(lq));
+  for_each_strength_ratio([&](double q) {
+    const Residuals r = strength_residuals(q);
     if (std::abs(r.sigma_c - closest.sigma_c) > 1.0 || std::abs(r.sigma_t - closest.sigma_t) > 1.0)
-      continue;
-    if (lo == 0.0) lo = std::exp(lq);
-    hi = std::exp(lq);
-  }
+      return;
+    if (lo == 0.0) lo = q;
+    hi = q;
+  });
   if (lo == 0.0 || hi < 1.05 * lo) return;
   o_.strength_ratio_family_min = lo;
   o_.strength_ratio_family_max = hi;

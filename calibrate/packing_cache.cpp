@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "calibrate/packing.hpp"
@@ -104,9 +107,25 @@ std::string packing_cache_folder() {
   return ".rockdem-cache";
 }
 
+namespace {
+
+// Runs asking for the same packing at once (one packing, several points of a calibration
+// batch) wait for the first to generate and store it, then read it.
+std::mutex& mutex_for(const std::string& key) {
+  static std::mutex guard;
+  static std::map<std::string, std::unique_ptr<std::mutex>> per_key;
+  const std::lock_guard lock(guard);
+  auto& m = per_key[key];
+  if (!m) m = std::make_unique<std::mutex>();
+  return *m;
+}
+
+}  // namespace
+
 Packing cached_random_packing(const Container& c, const RandomPackingOptions& o,
                               PackingReport* report) {
   const std::string key = cache_key(c, o);
+  const std::lock_guard lock(mutex_for(key));
   const std::string file = packing_cache_folder() + "/packing-" + io::fnv1a_hex(key) + ".h5";
   Packing p;
   PackingReport local;

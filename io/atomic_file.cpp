@@ -2,19 +2,25 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace rockdem::io {
 
+// Process id and a per-process count: two threads writing the same file never share a
+// temporary, and the last rename wins with a whole file.
 std::string temporary_path_for(const std::string& path) {
+  static std::atomic<unsigned long> count{0};
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   std::string name = ".";
   name += p.filename().string();
   name += ".tmp.";
   name += std::to_string(::getpid());
+  name += '.';
+  name += std::to_string(count.fetch_add(1));
   return (p.parent_path() / name).string();
 }
 

@@ -3,6 +3,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cstdlib>
+#include <filesystem>
+#include <thread>
+#include <vector>
 
 #include "calibrate/packing.hpp"
 #include "calibrate/specimen.hpp"
@@ -84,6 +87,36 @@ TEST(Packing, CacheReusesAndScales) {
   EXPECT_TRUE(small.report.from_cache);
   ASSERT_EQ(big.packing.size(), small.packing.size());
   EXPECT_NEAR(big.packing.radius[7], 2.0 * small.packing.radius[7], 1e-15);
+}
+
+// A calibration batch asks for one packing from several threads at once (one seed, several
+// points): it is generated once, every caller gets it, and no temporary file is left.
+TEST(Packing, ConcurrentRequestsForOnePackingGenerateItOnce) {
+  const auto dir = ts::scratch("cache-concurrent");
+  setenv("ROCKDEM_CACHE", dir.c_str(), 1);
+  RandomPackingOptions o;
+  constexpr int kCallers = 4;
+  std::vector<Packing> got(kCallers);
+  std::vector<PackingReport> reports(kCallers);
+  std::vector<std::thread> callers;
+  for (int k = 0; k < kCallers; ++k)
+    callers.emplace_back(
+        [&, k] { got[k] = cached_random_packing(cylinder(10.0), o, &reports[k]); });
+  for (auto& t : callers) t.join();
+  int generated = 0;
+  for (int k = 0; k < kCallers; ++k) {
+    generated += reports[k].from_cache ? 0 : 1;
+    ASSERT_EQ(got[k].size(), got[0].size());
+    for (std::size_t i = 0; i < got[0].size(); ++i)
+      EXPECT_EQ(got[k].position[i], got[0].position[i]);
+  }
+  EXPECT_EQ(generated, 1);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(files, 1);
 }
 
 TEST(Packing, DamagedCacheFilesAreRegeneratedNotTrusted) {
