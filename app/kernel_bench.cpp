@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,7 +39,34 @@ struct BenchRun {
   double seconds = 0, setup_seconds = 0, memory_bytes = 0;
   kernel::PassSeconds passes;
   double checksum = 0;  // sum of final positions: equal across thread counts if deterministic
+  double probe_rate = 0;  // compute_probe_rate() on as many threads, just before the run [1/s]
 };
+
+// Square roots and multiply-adds on registers, with no memory traffic, on every thread: what
+// the cores deliver at this moment [square roots/s, all threads]. Its speed-up from one thread
+// to two is the most a scalar kernel can get on this VM now (vCPUs that share a core, or a
+// neighbour's load, show here), which the kernel's own speed-up is to be read against.
+double compute_probe_rate(int threads) {
+  omp_set_num_threads(threads);
+  constexpr long kIterations = 4'000'000;
+  constexpr int kChains = 4;  // independent chains keep the square-root unit busy
+  double best = 0.0, sink = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel reduction(+ : sink)
+    {
+      double x[kChains];
+      for (int c = 0; c < kChains; ++c) x[c] = 1.0 + 0.1 * c + omp_get_thread_num();
+      for (long k = 0; k < kIterations; ++k)
+        for (double& v : x) v = std::sqrt(std::fma(v, 1.0000001, 0.5));
+      for (double v : x) sink += v;
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, static_cast<double>(threads) * kIterations * kChains / s);
+  }
+  if (!(sink > 0.0)) std::fputs("bench: compute probe check failed\n", stderr);
+  return best;
+}
 
 const char* order_name(calibrate::ParticleOrder order) {
   switch (order) {
@@ -73,6 +101,7 @@ BenchRun run_one(long particles, int threads, calibrate::ParticleOrder order, lo
   sim.step();  // neighbour lists and time step
   const double speed = kBenchStrain * scene.length / (static_cast<double>(steps) * sim.time_step());
   for (int k : {scene.lower, scene.upper}) sim.wall(k).velocity = 0.5 * speed * sim.wall(k).normal;
+  const double probe_rate = compute_probe_rate(threads);
   const auto before = sim.pass_seconds();
   const auto t1 = std::chrono::steady_clock::now();
   sim.run(steps);
@@ -85,6 +114,7 @@ BenchRun run_one(long particles, int threads, calibrate::ParticleOrder order, lo
   r.threads = threads;
   r.order = order;
   r.variant = always_rebuild ? "rebuild every step" : "";
+  r.probe_rate = probe_rate;
   r.seconds = std::chrono::duration<double>(t2 - t1).count();
   r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
   r.memory_bytes = static_cast<double>(sim.memory_bytes());
@@ -156,6 +186,7 @@ void emit_run(YAML::Emitter& y, const BenchRun& r) {
       {"gather", r.passes.gather},   {"walls", r.passes.walls}, {"integrate", r.passes.integrate}};
   for (const auto& [name, s] : passes) y << YAML::Key << name << YAML::Value << 1e9 * s / ps;
   y << YAML::EndMap;
+  y << YAML::Key << "compute_probe_sqrt_per_second" << YAML::Value << r.probe_rate;
   y << YAML::Key << "checksum" << YAML::Value << r.checksum;
   y << YAML::EndMap;
 }
@@ -194,6 +225,13 @@ int run_kernel_bench(const CommandLine& cl) {
         if (runs.back().checksum != runs[first].checksum)
           std::printf("bench: WARNING: %ld threads changed the result\n", t);
       }
+      for (std::size_t k = first + 1; k < runs.size(); ++k)
+        std::printf(
+            "bench: %ld spheres, %d threads over %d: kernel %.2fx, compute probe %.2fx "
+            "(kernel/probe %.2f)\n",
+            runs[k].particles, runs[k].threads, runs[first].threads,
+            runs[first].seconds / runs[k].seconds, runs[k].probe_rate / runs[first].probe_rate,
+            runs[first].seconds / runs[k].seconds / (runs[k].probe_rate / runs[first].probe_rate));
       return first;
     };
     const std::size_t first = time_on_each_thread_count(calibrate::ParticleOrder::kCellSlabs);

@@ -385,7 +385,11 @@ void Simulation::compute_bond_forces() {
   bond_failure_.assign(n, 0);
   const double dt = dt_;
   const bool sleeping = !asleep_.empty();
-#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
+  // Guided chunks in every particle and pair loop: each writes per-item outputs and reduces
+  // only with max and min, so any split of the items gives the same bits. Static halves left
+  // the faster thread waiting: on this VM one vCPU runs the kernel 12-33 % slower than the
+  // other, and sleeping regions empty part of a loop (docs/performance.md, "Load balance").
+#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
   for (long b = 0; b < n; ++b) {
     if (!bond_intact_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
@@ -433,7 +437,7 @@ void Simulation::compute_contact_forces() {
   const auto n = static_cast<long>(contacts_.size());
   const double dt = dt_;
   const bool sleeping = !asleep_.empty();
-#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
+#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
   for (long c = 0; c < n; ++c) {
     const int i = contacts_.i[c], j = contacts_.j[c];
     if (sleeping && asleep_[i] && asleep_[j]) {
@@ -487,7 +491,7 @@ void Simulation::gather_forces() {
   auto& p = particles_;
   const auto n = static_cast<long>(p.size());
   const bool sleeping = !asleep_.empty();
-#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
+#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
   for (long a = 0; a < n; ++a) {
     if (sleeping && asleep_[a]) continue;  // not integrated: its force is not needed
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -622,9 +626,9 @@ void Simulation::integrate() {
   const auto n = static_cast<long>(p.size());
   double max_disp2 = 0.0;
   long bad = n, outside = n;
-#pragma omp parallel for schedule(static) if (n > options_.parallel_threshold) \
-    reduction(max                                                              \
-              : max_disp2) reduction(min                                       \
+#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold) \
+    reduction(max                                                                   \
+              : max_disp2) reduction(min                                            \
                                      : bad, outside)
   for (long a = 0; a < n; ++a) {
     if (sleeping && asleep_[a]) continue;  // held where it is: has not moved

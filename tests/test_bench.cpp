@@ -14,6 +14,7 @@ TEST(Bench, KernelBenchIsDeterministicAcrossThreads) {
                                  out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("WARNING"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 threads over 1: kernel"), std::string::npos) << r.output;
   const YAML::Node runs = YAML::LoadFile(out.string())["kernel_bench"];
   ASSERT_EQ(runs.size(), 5u);  // spatial on 1, 2 threads; morton on 1, 2; rebuild every step
   EXPECT_EQ(runs[0]["checksum"].as<double>(), runs[1]["checksum"].as<double>());
@@ -24,6 +25,7 @@ TEST(Bench, KernelBenchIsDeterministicAcrossThreads) {
     EXPECT_GT(run["particle_steps_per_second"].as<double>(), 0.0);
     EXPECT_GT(run["bytes_per_particle"].as<double>(), 500.0);
     EXPECT_GT(run["bonds"].as<long>(), run["particles"].as<long>());
+    EXPECT_GT(run["compute_probe_sqrt_per_second"].as<double>(), 1e6);
     // Every pass the scene runs shows its time (the integrate pass read 0 for a while).
     for (const char* pass : {"bonds", "gather", "walls", "integrate"})
       EXPECT_GT(run["pass_ns_per_particle_step"][pass].as<double>(), 0.0) << pass;
