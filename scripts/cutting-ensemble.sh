@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Ensemble of linear pick cuts (cases/pick_sandstone/linear.yaml) over block packings, to
+# Ensemble of pick cuts (cases/pick_sandstone/linear.yaml, or CASE) over block packings, to
 # compare scene choices by their mean forces with a standard error: one cut's mean force
 # scatters by 8-30 % between packings (docs/cutting.md, "Stop 12"), so single cuts cannot
 # show a few-per-cent effect.
@@ -7,6 +7,8 @@
 #   variants (VARIANTS, space-separated names): default (sleeping on, sides held),
 #   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free).
 #   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
+#   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
+#   cut) replaces the linear cut.
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut) and prints means and standard errors.
 set -euo pipefail
 rockdem=${1:-build/rockdem}
@@ -17,6 +19,8 @@ variants=${VARIANTS:-default nosleep free}
 width_override=()
 [ -n "${WIDTH:-}" ] && width_override=(--set "block.width=$WIDTH")
 root=$(cd "$(dirname "$0")/.." && pwd)
+case_file="$root/${CASE:-cases/pick_sandstone/linear.yaml}"
+[ -f "$case_file" ] || { echo "cutting-ensemble: no case file $case_file" >&2; exit 2; }
 mkdir -p "$out"
 overrides() {
   case "$1" in
@@ -31,13 +35,13 @@ run_one() {  # variant seed
   local result="$out/$1_seed$2.yaml"
   [ -s "$result" ] && return 0
   # shellcheck disable=SC2046
-  "$rockdem" cut "$root/cases/pick_sandstone/linear.yaml" -o "$result" --seed "$2" \
+  "$rockdem" cut "$case_file" -o "$result" --seed "$2" \
     --set output.snapshots=0 --set output.plot=false $(overrides "$1") $WIDTH_SET --threads 1 \
     > "$out/$1_seed$2.log" 2>&1
 }
 export -f run_one overrides
 WIDTH_SET="${width_override[*]:-}"
-export rockdem out root WIDTH_SET
+export rockdem out root case_file WIDTH_SET
 for v in $variants; do for s in $(seq 1 "$seeds"); do echo "$v $s"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
 # The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and

@@ -51,7 +51,7 @@ unreachable:
   unmet:
     - "sigma_c: 77.37 MPa achievable against 127 MPa (-39.1 %, tolerance 3.0 %)"
     - "sigma_t: 14.38 MPa achievable against 12 MPa (+19.9 %, tolerance 3.0 %)"
-    - "sigma_c/sigma_t: at most 5.33 with this contact model (at R_T/R_n = 7.92, from the fitted curves) against 10.58"
+    - "sigma_c/sigma_t: at most 5.33 with this contact model (at R_T/R_n = 8.00, from the fitted curves) against 10.58"
   closest_point: "the material above: the weighted least-squares compromise"
   model_option: "bonded spheres fail in local tension under compression (every bond broken before the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; none of its opt-in options lifts that cap (docs/calibration.md: material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like and partly slit interfaces, bonds left out: 3.1-5.4). What the literature uses to reach ~10 is grain interlocking: rigid clumps of overlapping spheres (Cho et al. 2007) or full flat joints with gapped elements (Potyondy 2012), not implemented in this version"
   strength_ratio_family: {from: 1.3497500850486142, to: 7.9999999999999982}  # R_T/R_n [-] at which the strengths stay within a tolerance
@@ -64,13 +64,13 @@ cost:
   laboratory_tests: 36  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 36  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 382.30919667100005  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 240.89185014399999  # this invocation
+  dem_seconds: 476.299481173  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 292.78743559899999  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 05b50e9
-  date: 2026-12-15T09:30:13Z
+  commit: 256aeaf
+  date: 2026-12-15T12:03:40Z
   target_file: data/targets/sandstone.yaml
   command: build/rockdem calibrate data/targets/sandstone.yaml -o data/params/sandstone.yaml --threads 2
   inputs:
