@@ -38,7 +38,7 @@ struct BenchRun {
   std::string variant;  // what a comparison run does differently
   double seconds = 0, setup_seconds = 0, memory_bytes = 0;
   kernel::PassSeconds passes;
-  double checksum = 0;  // sum of final positions: equal across thread counts if deterministic
+  double checksum = 0;    // sum of final positions: equal across thread counts if deterministic
   double probe_rate = 0;  // compute_probe_rate() on as many threads, just before the run [1/s]
 };
 
