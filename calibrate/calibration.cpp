@@ -363,9 +363,9 @@ void Driver::elastic_phase() {
   // A typical E r/k_n over sigma_t r^2/R_n of bonded spheres (docs/scaling.md): the first
   // guess of the breaking stretch, refined by every strength probe.
   o_.stretch_reference = 4.0 * g_.sigma_t / g_.E;
-  probe_all({first_guess({0.05, 1.0, g_.friction}), first_guess({0.2, 1.0, g_.friction}),
-             first_guess({0.8, 1.0, g_.friction})},
-            ProbeKind::kElastic, 0);
+  std::vector<MicroParameters> spread;
+  for (double s : {0.05, 0.2, 0.8}) spread.push_back(first_guess({s, 1.0, g_.friction}));
+  probe_all(spread, ProbeKind::kElastic, 0);
   refit();
   for (int round = 1; round <= opt_.max_elastic_rounds; ++round) {
     const Proposal p = propose(o_, g_, opt_, false);
@@ -382,8 +382,9 @@ void Driver::elastic_phase() {
 // Returns true when the proposal met the acceptance on the fitting packings.
 bool Driver::strength_phase() {
   const double s = o_.point.stiffness_ratio;
-  probe_all({first_guess({s, 1.0, g_.friction}), first_guess({s, 3.0, g_.friction})},
-            ProbeKind::kStrength, 0);
+  std::vector<MicroParameters> spread;
+  for (double q : {1.0, 3.0}) spread.push_back(first_guess({s, q, g_.friction}));
+  probe_all(spread, ProbeKind::kStrength, 0);
   refit();
   double best = 1e300;
   const double r = opt_.setup.radius;
