@@ -21,7 +21,18 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Spheres within `distance` of the part of the tool that reaches down into the block.
+// Held spheres (the block's fixed layers, swept debris) never move, so the bonds and contacts
+// among them keep their force: asleep, they cost nothing, and the result is the same to the
+// bit (the kernel skips only pairs whose two ends are asleep; tests/test_cut.cpp).
+std::vector<unsigned char> awake_unless_held(const kernel::Simulation& sim) {
+  const auto& fixed = sim.particles().fixed;
+  std::vector<unsigned char> awake(fixed.size());
+  for (std::size_t a = 0; a < fixed.size(); ++a) awake[a] = !fixed[a];
+  return awake;
+}
+
+// Spheres within `distance` of the part of the tool that reaches down into the block, less
+// the held ones.
 std::vector<unsigned char> awake_near_tool(const kernel::Simulation& sim, const kernel::Tool& t,
                                            double surface, double distance) {
   Eigen::AlignedBox3d box;
@@ -31,7 +42,7 @@ std::vector<unsigned char> awake_near_tool(const kernel::Simulation& sim, const 
   std::vector<unsigned char> awake(p.size(), 0);
   if (box.isEmpty()) return awake;
   for (std::size_t a = 0; a < p.size(); ++a)
-    awake[a] = box.exteriorDistance(p.position[a]) < distance;
+    awake[a] = !p.fixed[a] && box.exteriorDistance(p.position[a]) < distance;
   return awake;
 }
 
@@ -265,11 +276,10 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
     }
     const long n = st.pass_steps[k];
     while (st.step < n) {
-      if (c.sleep.enabled) {
-        sim.set_awake(awake_near_tool(sim, tool, c.block.height, c.sleep.distance));
-        st.awake_sum += 1.0 - static_cast<double>(sim.asleep_count()) / r.particles;
-        ++st.awake_samples;
-      }
+      sim.set_awake(c.sleep.enabled ? awake_near_tool(sim, tool, c.block.height, c.sleep.distance)
+                                    : awake_unless_held(sim));
+      st.awake_sum += 1.0 - static_cast<double>(sim.asleep_count()) / r.particles;
+      ++st.awake_samples;
       ForceSample sample;
       sample.pass = k;
       const long chunk = std::min(every, n - st.step);

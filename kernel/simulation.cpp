@@ -158,6 +158,27 @@ void Simulation::set_awake(const std::vector<unsigned char>& awake) {
     }
     asleep_[a] = sleep;
   }
+  active_.stale = true;
+}
+
+void Simulation::refresh_active() {
+  const auto asleep = [&](int a) { return asleep_[a] != 0; };
+  active_.particles.clear();
+  for (int a = 0; a < static_cast<int>(particles_.size()); ++a)
+    if (!asleep(a)) active_.particles.push_back(a);
+  // A pair whose two ends sleep keeps its last force: neither end moves.
+  active_.bonds.clear();
+  for (int b = 0; b < static_cast<int>(bonds_.size()); ++b)
+    if (bond_intact_[b] && !(asleep(bonds_.i[b]) && asleep(bonds_.j[b])))
+      active_.bonds.push_back(b);
+  active_.contacts.clear();
+  for (int c = 0; c < static_cast<int>(contacts_.size()); ++c) {
+    if (!(asleep(contacts_.i[c]) && asleep(contacts_.j[c])))
+      active_.contacts.push_back(c);
+    else
+      contacts_.work[c] = 0.0;  // no sliding while asleep
+  }
+  active_.stale = false;
 }
 
 void Simulation::remove_from_play(const std::vector<int>& spheres) {
@@ -278,6 +299,7 @@ void Simulation::rebuild() {
   position_at_rebuild_ = p.position;
   max_displacement_ = 0.0;
   needs_rebuild_ = false;
+  active_.stale = true;
   ++rebuilds_;
   update_time_step();
 }
@@ -381,19 +403,20 @@ void Simulation::update_time_step() {
 
 void Simulation::compute_bond_forces() {
   const auto& p = particles_;
-  const auto n = static_cast<long>(bonds_.size());
-  bond_failure_.assign(n, 0);
+  bond_failure_.assign(bonds_.size(), 0);
   const double dt = dt_;
-  const bool sleeping = !asleep_.empty();
+  const bool listed = !asleep_.empty();
+  const int* list = active_.bonds.data();
+  const auto n = static_cast<long>(listed ? active_.bonds.size() : bonds_.size());
   // Guided chunks in every particle and pair loop: each writes per-item outputs and reduces
   // only with max and min, so any split of the items gives the same bits. Static halves left
   // the faster thread waiting: on this VM one vCPU runs the kernel 12-33 % slower than the
-  // other, and sleeping regions empty part of a loop (docs/performance.md, "Load balance").
+  // other (docs/performance.md, "Load balance").
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long b = 0; b < n; ++b) {
+  for (long k = 0; k < n; ++k) {
+    const long b = listed ? list[k] : k;
     if (!bond_intact_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
-    if (sleeping && asleep_[i] && asleep_[j]) continue;  // neither end moves: force unchanged
     const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
                                           p.velocity[i], p.velocity[j], p.angular_velocity[i],
                                           p.angular_velocity[j]);
@@ -409,7 +432,10 @@ void Simulation::compute_bond_forces() {
 
 void Simulation::break_bonds() {
   const auto& p = particles_;
-  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+  const bool listed = !asleep_.empty();
+  const std::size_t n = listed ? active_.bonds.size() : bonds_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t b = listed ? active_.bonds[k] : k;
     if (!bond_failure_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
     const Vec3 point =
@@ -427,6 +453,7 @@ void Simulation::break_bonds() {
     bonds_.torque_j[b].setZero();
     // The pair now interacts by frictional contact; it must be on the contact list at once.
     contacts_.push(i, j, Vec3::Zero(), bond_rest_[b]);
+    if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);  // i awake
     contact_gather_dirty_ = true;
   }
   if (contact_gather_dirty_) contacts_.resize_outputs();
@@ -434,16 +461,14 @@ void Simulation::break_bonds() {
 
 void Simulation::compute_contact_forces() {
   const auto& p = particles_;
-  const auto n = static_cast<long>(contacts_.size());
   const double dt = dt_;
-  const bool sleeping = !asleep_.empty();
+  const bool listed = !asleep_.empty();
+  const int* list = active_.contacts.data();
+  const auto n = static_cast<long>(listed ? active_.contacts.size() : contacts_.size());
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long c = 0; c < n; ++c) {
+  for (long k = 0; k < n; ++k) {
+    const long c = listed ? list[k] : k;
     const int i = contacts_.i[c], j = contacts_.j[c];
-    if (sleeping && asleep_[i] && asleep_[j]) {
-      contacts_.work[c] = 0.0;  // no sliding: the force stays as it was
-      continue;
-    }
     const Vec3 d = p.position[j] - p.position[i];
     const double reach = contacts_.reach[c];
     if (d.squaredNorm() >= reach * reach) {
@@ -476,7 +501,8 @@ void Simulation::compute_contact_forces() {
       contacts_.torque_j[c] -= contacts_.rolling[c];
     }
   }
-  for (double e : contacts_.work) friction_work_ += e;  // fixed order
+  // Fixed order; the contacts left out have no work (0 added changes no bit).
+  for (long k = 0; k < n; ++k) friction_work_ += contacts_.work[listed ? list[k] : k];
 }
 
 void Simulation::gather_forces() {
@@ -489,11 +515,12 @@ void Simulation::gather_forces() {
     contact_gather_dirty_ = false;
   }
   auto& p = particles_;
-  const auto n = static_cast<long>(p.size());
-  const bool sleeping = !asleep_.empty();
+  const bool listed = !asleep_.empty();  // sleepers are not integrated: no force needed
+  const int* list = active_.particles.data();
+  const auto n = static_cast<long>(listed ? active_.particles.size() : p.size());
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long a = 0; a < n; ++a) {
-    if (sleeping && asleep_[a]) continue;  // not integrated: its force is not needed
+  for (long k = 0; k < n; ++k) {
+    const long a = listed ? list[k] : k;
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     gather_pairs(bonds_, bond_gather_start_, bond_gather_, a, f, t);
     gather_pairs(contacts_, contact_gather_start_, contact_gather_, a, f, t);
@@ -622,16 +649,18 @@ void Simulation::integrate() {
   const double alpha = options_.local_damping;
   const bool orient = options_.track_orientation;
   const bool check_domain = !options_.domain.isEmpty();
-  const bool sleeping = !asleep_.empty();
+  const bool listed = !asleep_.empty();  // sleepers are held where they are: not moved
+  const int* list = active_.particles.data();
   const auto n = static_cast<long>(p.size());
+  const auto visited = static_cast<long>(listed ? active_.particles.size() : p.size());
   double max_disp2 = 0.0;
   long bad = n, outside = n;
-#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold) \
-    reduction(max                                                                   \
-              : max_disp2) reduction(min                                            \
+#pragma omp parallel for schedule(guided, 256) if (visited > options_.parallel_threshold) \
+    reduction(max                                                                         \
+              : max_disp2) reduction(min                                                  \
                                      : bad, outside)
-  for (long a = 0; a < n; ++a) {
-    if (sleeping && asleep_[a]) continue;  // held where it is: has not moved
+  for (long k = 0; k < visited; ++k) {
+    const long a = listed ? list[k] : k;
     if (p.fixed[a]) {  // held spheres may be moved by a boundary condition: they count too
       max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
       continue;
@@ -757,6 +786,7 @@ void Simulation::step() {
   PassClock clock;
   auto& t = pass_seconds_;
   if (needs_rebuild_) rebuild();
+  if (!asleep_.empty() && active_.stale) refresh_active();
   if (initial_energy_ < 0.0)  // before any force acts: the budget's starting point
     initial_energy_ = particles_.kinetic_energy() + bond_energy() + contact_energy();
   clock.lap(t.rebuild);

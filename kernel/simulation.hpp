@@ -204,6 +204,16 @@ class Simulation {
   std::vector<Tool> tools_;
   std::vector<unsigned char> asleep_;   // empty: everything awake
   std::vector<unsigned char> removed_;  // empty: everything in play
+  // With sleepers, the items the per-step loops visit, in ascending order: awake spheres, and
+  // bonds and contacts with an awake end. The loops' cost and their parallel threshold then
+  // follow the active region, not the block. Rebuilt at the first step after the sleepers or
+  // the contact list change; a broken bond's new contact is appended at once.
+  struct ActiveItems {
+    std::vector<int> particles, bonds, contacts;
+    bool stale = true;
+  };
+  ActiveItems active_;
+  void refresh_active();
 
   PairArrays bonds_;
   std::vector<double> bond_rest_;

@@ -183,6 +183,7 @@ void Simulation::visit_state(StateVisitor& v) {
   if (!(dt_ > 0.0)) throw StateMismatch("the stored time step is not positive");
   bond_gather_dirty_ = true;
   contact_gather_dirty_ = true;
+  active_.stale = true;
 }
 
 }  // namespace rockdem::kernel

@@ -9,6 +9,8 @@
 #   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
 #   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
 #   cut) replaces the linear cut.
+#   FIRST_SEED (default 1): the packings are FIRST_SEED .. FIRST_SEED + SEEDS - 1, so that an
+#   ensemble can be extended into the same folder; the CSV and the means cover every cut there.
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut) and prints means and standard errors.
 set -euo pipefail
 rockdem=${1:-build/rockdem}
@@ -16,6 +18,7 @@ out=${2:-results/ensemble}
 seeds=${3:-8}
 jobs=${4:-2}
 variants=${VARIANTS:-default nosleep free}
+first=${FIRST_SEED:-1}
 width_override=()
 [ -n "${WIDTH:-}" ] && width_override=(--set "block.width=$WIDTH")
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -42,7 +45,7 @@ run_one() {  # variant seed
 export -f run_one overrides
 WIDTH_SET="${width_override[*]:-}"
 export rockdem out root case_file WIDTH_SET
-for v in $variants; do for s in $(seq 1 "$seeds"); do echo "$v $s"; done; done |
+for v in $variants; do for s in $(seq "$first" $((first + seeds - 1))); do echo "$v $s"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
 # The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and
 # the wall time ("cost: {..., wall_seconds: W, ...}").
@@ -50,8 +53,9 @@ forces() { sed -n 's/^  mean: {cutting: \([^,]*\), normal: \([^,]*\), side: \([^
 wall() { sed -n 's/^cost: .*wall_seconds: \([^,]*\),.*/\1/p' "$1"; }
 echo "variant,seed,cutting_N,normal_N,side_N,wall_s" > "$out/ensemble.csv"
 for v in $variants; do
-  for s in $(seq 1 "$seeds"); do
-    f="$out/${v}_seed$s.yaml"
+  for f in $(ls "$out/${v}"_seed*.yaml | sort -V); do
+    s=${f##*_seed}
+    s=${s%.yaml}
     echo "$v,$s,$(forces "$f"),$(wall "$f")" >> "$out/ensemble.csv"
   done
 done

@@ -190,6 +190,50 @@ TEST(Sleep, ThreadCountDoesNotChangeAPartlySleepingBlock) {
     ASSERT_EQ(std::get<0>(one)[a], std::get<0>(two)[a]) << a;
 }
 
+TEST(Sleep, HeldSpheresAsleepChangeNothing) {
+  // The cutting scenes put their held layers to sleep (cutting/cut_run.cpp): held spheres never
+  // move, so the bonds and contacts between two of them keep their force and only the held
+  // spheres feel it. Every free sphere must follow the same path to the bit, and every bond
+  // must break at the same step, as when all pairs are computed.
+  auto run = [](bool held_asleep) {
+    kernel::Particles p;
+    for (int x = 0; x < 12; ++x)
+      for (int y = 0; y < 8; ++y)
+        for (int z = 0; z < 8; ++z) p.add(Vec3(2e-3 * x, 2e-3 * y, 1.99e-3 * z), 1e-3, 2500);
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      p.fixed[a] = p.position[a].z() < 3e-3 || p.position[a].y() < 1e-3;  // base and one side
+      if (p.position[a].x() > 21e-3 && !p.fixed[a]) p.velocity[a] = Vec3(0.3, 0.02, 0.1);
+    }
+    kernel::SimulationOptions o;
+    o.bond = {1e6, 4e5, 0.05, 0.04, 0};
+    kernel::Simulation s(std::move(p), o);
+    s.bond_neighbours(0.1);  // and the 1.99 mm rows overlap: held-held contacts carry force
+    if (held_asleep) {
+      std::vector<unsigned char> awake(s.particles().size());
+      for (std::size_t a = 0; a < awake.size(); ++a) awake[a] = !s.particles().fixed[a];
+      s.set_awake(awake);
+    }
+    s.run(3000);
+    std::vector<int> break_steps;
+    for (const auto& b : s.breaks())
+      break_steps.push_back(static_cast<int>(b.time / s.time_step()));
+    EXPECT_LT(s.intact_bond_count(), s.bond_count());  // the pulled end tore bonds
+    return std::make_tuple(s.particles().position, s.particles().velocity, s.intact_bond_count(),
+                           break_steps, s.asleep_count());
+  };
+  const auto computed = run(false);
+  const auto asleep = run(true);
+  EXPECT_EQ(std::get<4>(computed), 0);
+  EXPECT_EQ(std::get<4>(asleep), 264);  // two base layers and one side, 8 x 12 + 2 x 84
+  EXPECT_GT(std::get<3>(computed).size(), 20u);
+  EXPECT_EQ(std::get<2>(asleep), std::get<2>(computed));
+  EXPECT_EQ(std::get<3>(asleep), std::get<3>(computed));
+  for (std::size_t a = 0; a < std::get<0>(computed).size(); ++a) {
+    ASSERT_EQ(std::get<0>(asleep)[a], std::get<0>(computed)[a]) << a;
+    ASSERT_EQ(std::get<1>(asleep)[a], std::get<1>(computed)[a]) << a;
+  }
+}
+
 TEST(CutFrame, DrumTipIsTheVertexFarthestFromTheAxisWhereverTheDrumHasTurned) {
   // An apex 1 m from the axis and a wide base 0.94 m from it: past about 30 degrees of turn a
   // base corner is the lowest vertex, yet the apex still sweeps the largest circle.
