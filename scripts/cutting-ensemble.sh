@@ -9,6 +9,7 @@
 #   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
 #   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
 #   cut) replaces the linear cut.
+#   EXTRA (overrides for every variant, e.g. "--set motion.depth=4mm"; no spaces inside values).
 #   FIRST_SEED (default 1): the packings are FIRST_SEED .. FIRST_SEED + SEEDS - 1, so that an
 #   ensemble can be extended into the same folder; the CSV and the means cover every cut there.
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut) and prints means and standard errors.
@@ -39,12 +40,13 @@ run_one() {  # variant seed
   [ -s "$result" ] && return 0
   # shellcheck disable=SC2046
   "$rockdem" cut "$case_file" -o "$result" --seed "$2" \
-    --set output.snapshots=0 --set output.plot=false $(overrides "$1") $WIDTH_SET --threads 1 \
+    --set output.snapshots=0 --set output.plot=false $(overrides "$1") $WIDTH_SET $EXTRA_SET --threads 1 \
     > "$out/$1_seed$2.log" 2>&1
 }
 export -f run_one overrides
 WIDTH_SET="${width_override[*]:-}"
-export rockdem out root case_file WIDTH_SET
+EXTRA_SET="${EXTRA:-}"
+export rockdem out root case_file WIDTH_SET EXTRA_SET
 for v in $variants; do for s in $(seq "$first" $((first + seeds - 1))); do echo "$v $s"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
 # The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and
