@@ -413,8 +413,8 @@ void Simulation::compute_bond_forces() {
   // the faster thread waiting: on this VM one vCPU runs the kernel 12-33 % slower than the
   // other (docs/performance.md, "Load balance").
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long k = 0; k < n; ++k) {
-    const long b = listed ? list[k] : k;
+  for (long item = 0; item < n; ++item) {
+    const long b = listed ? list[item] : item;
     if (!bond_intact_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
     const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
@@ -434,8 +434,8 @@ void Simulation::break_bonds() {
   const auto& p = particles_;
   const bool listed = !asleep_.empty();
   const std::size_t n = listed ? active_.bonds.size() : bonds_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t b = listed ? active_.bonds[k] : k;
+  for (std::size_t item = 0; item < n; ++item) {
+    const std::size_t b = listed ? active_.bonds[item] : item;
     if (!bond_failure_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
     const Vec3 point =
@@ -466,8 +466,8 @@ void Simulation::compute_contact_forces() {
   const int* list = active_.contacts.data();
   const auto n = static_cast<long>(listed ? active_.contacts.size() : contacts_.size());
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long k = 0; k < n; ++k) {
-    const long c = listed ? list[k] : k;
+  for (long item = 0; item < n; ++item) {
+    const long c = listed ? list[item] : item;
     const int i = contacts_.i[c], j = contacts_.j[c];
     const Vec3 d = p.position[j] - p.position[i];
     const double reach = contacts_.reach[c];
@@ -502,7 +502,8 @@ void Simulation::compute_contact_forces() {
     }
   }
   // Fixed order; the contacts left out have no work (0 added changes no bit).
-  for (long k = 0; k < n; ++k) friction_work_ += contacts_.work[listed ? list[k] : k];
+  for (long item = 0; item < n; ++item)
+    friction_work_ += contacts_.work[listed ? list[item] : item];
 }
 
 void Simulation::gather_forces() {
@@ -519,8 +520,8 @@ void Simulation::gather_forces() {
   const int* list = active_.particles.data();
   const auto n = static_cast<long>(listed ? active_.particles.size() : p.size());
 #pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long k = 0; k < n; ++k) {
-    const long a = listed ? list[k] : k;
+  for (long item = 0; item < n; ++item) {
+    const long a = listed ? list[item] : item;
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     gather_pairs(bonds_, bond_gather_start_, bond_gather_, a, f, t);
     gather_pairs(contacts_, contact_gather_start_, contact_gather_, a, f, t);
@@ -659,8 +660,8 @@ void Simulation::integrate() {
     reduction(max                                                                         \
               : max_disp2) reduction(min                                                  \
                                      : bad, outside)
-  for (long k = 0; k < visited; ++k) {
-    const long a = listed ? list[k] : k;
+  for (long item = 0; item < visited; ++item) {
+    const long a = listed ? list[item] : item;
     if (p.fixed[a]) {  // held spheres may be moved by a boundary condition: they count too
       max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
       continue;
