@@ -156,9 +156,9 @@ void Simulation::set_awake(const std::vector<unsigned char>& awake) {
       p.velocity[a].setZero();
       p.angular_velocity[a].setZero();
     }
+    if (asleep_[a] != sleep) active_.stale = true;  // the same flags again: the lists hold
     asleep_[a] = sleep;
   }
-  active_.stale = true;
 }
 
 void Simulation::refresh_active() {
@@ -453,7 +453,8 @@ void Simulation::break_bonds() {
     bonds_.torque_j[b].setZero();
     // The pair now interacts by frictional contact; it must be on the contact list at once.
     contacts_.push(i, j, Vec3::Zero(), bond_rest_[b]);
-    if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);  // i awake
+    // A listed bond has an awake end, so its contact is active too.
+    if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);
     contact_gather_dirty_ = true;
   }
   if (contact_gather_dirty_) contacts_.resize_outputs();

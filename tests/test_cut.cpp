@@ -193,8 +193,8 @@ TEST(Sleep, ThreadCountDoesNotChangeAPartlySleepingBlock) {
 TEST(Sleep, HeldSpheresAsleepChangeNothing) {
   // The cutting scenes put their held layers to sleep (cutting/cut_run.cpp): held spheres never
   // move, so the bonds and contacts between two of them keep their force and only the held
-  // spheres feel it. Every free sphere must follow the same path to the bit, and every bond
-  // must break at the same step, as when all pairs are computed.
+  // spheres feel it. Every free sphere must follow the same path to the bit, and the same
+  // bonds must break at the same instants, as when all pairs are computed.
   auto run = [](bool held_asleep) {
     kernel::Particles p;
     for (int x = 0; x < 12; ++x)
@@ -214,18 +214,16 @@ TEST(Sleep, HeldSpheresAsleepChangeNothing) {
       s.set_awake(awake);
     }
     s.run(3000);
-    std::vector<int> break_steps;
-    for (const auto& b : s.breaks())
-      break_steps.push_back(static_cast<int>(b.time / s.time_step()));
-    EXPECT_LT(s.intact_bond_count(), s.bond_count());  // the pulled end tore bonds
+    std::vector<std::tuple<double, int, int>> breaks;  // when and which pair
+    for (const auto& b : s.breaks()) breaks.emplace_back(b.time, b.i, b.j);
     return std::make_tuple(s.particles().position, s.particles().velocity, s.intact_bond_count(),
-                           break_steps, s.asleep_count());
+                           breaks, s.asleep_count());
   };
   const auto computed = run(false);
   const auto asleep = run(true);
   EXPECT_EQ(std::get<4>(computed), 0);
-  EXPECT_EQ(std::get<4>(asleep), 264);  // two base layers and one side, 8 x 12 + 2 x 84
-  EXPECT_GT(std::get<3>(computed).size(), 20u);
+  EXPECT_EQ(std::get<4>(asleep), 264);           // two base layers and one side, 8 x 12 + 2 x 84
+  EXPECT_GT(std::get<3>(computed).size(), 20u);  // the pulled end tore bonds
   EXPECT_EQ(std::get<2>(asleep), std::get<2>(computed));
   EXPECT_EQ(std::get<3>(asleep), std::get<3>(computed));
   for (std::size_t a = 0; a < std::get<0>(computed).size(); ++a) {
