@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "kernel/law_bond_brittle_pair.hpp"
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/neighbor_list.hpp"
 #include "kernel/sphere_mesh_contact.hpp"
@@ -402,32 +403,84 @@ void Simulation::update_time_step() {
 }
 
 void Simulation::compute_bond_forces() {
-  const auto& p = particles_;
   bond_failure_.assign(bonds_.size(), 0);
   const double dt = dt_;
   const bool listed = !asleep_.empty();
   const int* list = active_.bonds.data();
   const auto n = static_cast<long>(listed ? active_.bonds.size() : bonds_.size());
-  // Guided chunks in every particle and pair loop: each writes per-item outputs and reduces
-  // only with max and min, so any split of the items gives the same bits. Static halves left
-  // the faster thread waiting: on this VM one vCPU runs the kernel 12-33 % slower than the
-  // other (docs/performance.md, "Load balance").
-#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long item = 0; item < n; ++item) {
-    const long b = listed ? list[item] : item;
-    if (!bond_intact_[b]) continue;
-    const int i = bonds_.i[b], j = bonds_.j[b];
-    const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
-                                          p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                                          p.angular_velocity[j]);
-    const auto r = bond_brittle_force(options_.bond, k, bond_rest_[b], bonds_.shear[b],
-                                      bond_reduced_mass_[b], dt);
-    bond_failure_[b] = static_cast<unsigned char>(r.failure);
-    const Vec3 lever = k.normal.cross(r.force_on_i);
-    bonds_.force[b] = r.force_on_i;
-    bonds_.torque_i[b] = k.arm_i * lever;
-    bonds_.torque_j[b] = k.arm_j * lever;
+  // Four bonds at a time, one per SIMD lane (law_bond_brittle_pair.hpp: bit for bit the
+  // scalar law, so the grouping cannot change a result); a group with broken bonds does what
+  // is left two at a time or alone. Guided chunks in every particle and pair loop: each writes
+  // per-item outputs and reduces only with max and min, so any split of the items gives the same
+  // bits. Static halves left the faster thread waiting: on this VM one vCPU runs the kernel 12-33 %
+  // slower than the other (docs/performance.md, "Load balance").
+  constexpr long kLanes = Double4::kLanes;
+  const long groups = (n + kLanes - 1) / kLanes;
+#pragma omp parallel for schedule(guided, 64) if (n > options_.parallel_threshold)
+  for (long group = 0; group < groups; ++group) {
+    long intact[kLanes];
+    int count = 0;
+    for (long item = group * kLanes; item < std::min(n, (group + 1) * kLanes); ++item) {
+      const long b = listed ? list[item] : item;
+      if (bond_intact_[b]) intact[count++] = b;
+    }
+    if (count == kLanes) {
+      compute_bond_lanes<Double4>(intact, dt);
+      continue;
+    }
+    int done = 0;
+    if (count >= 2) {
+      compute_bond_lanes<Double2>(intact, dt);
+      done = 2;
+    }
+    for (int c = done; c < count; ++c) compute_bond(intact[c], dt);
   }
+}
+
+void Simulation::compute_bond(long b, double dt) {
+  const auto& p = particles_;
+  const int i = bonds_.i[b], j = bonds_.j[b];
+  const auto k =
+      sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j], p.velocity[i],
+                             p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]);
+  const auto r = bond_brittle_force(options_.bond, k, bond_rest_[b], bonds_.shear[b],
+                                    bond_reduced_mass_[b], dt);
+  bond_failure_[b] = static_cast<unsigned char>(r.failure);
+  const Vec3 lever = k.normal.cross(r.force_on_i);
+  bonds_.force[b] = r.force_on_i;
+  bonds_.torque_i[b] = k.arm_i * lever;
+  bonds_.torque_j[b] = k.arm_j * lever;
+}
+
+template <class D>
+void Simulation::compute_bond_lanes(const long* b, double dt) {
+  constexpr int L = D::kLanes;
+  const auto& p = particles_;
+  const Vec3 *xi[L], *xj[L], *vi[L], *vj[L], *wi[L], *wj[L], *shear_in[L];
+  double ri[L], rj[L], rest[L], mass[L];
+  Vec3 *shear[L], *force[L], *torque_i[L], *torque_j[L];
+  for (int l = 0; l < L; ++l) {
+    const int i = bonds_.i[b[l]], j = bonds_.j[b[l]];
+    xi[l] = &p.position[i], xj[l] = &p.position[j];
+    vi[l] = &p.velocity[i], vj[l] = &p.velocity[j];
+    wi[l] = &p.angular_velocity[i], wj[l] = &p.angular_velocity[j];
+    ri[l] = p.radius[i], rj[l] = p.radius[j];
+    rest[l] = bond_rest_[b[l]], mass[l] = bond_reduced_mass_[b[l]];
+    shear[l] = &bonds_.shear[b[l]], shear_in[l] = shear[l];
+    force[l] = &bonds_.force[b[l]];
+    torque_i[l] = &bonds_.torque_i[b[l]], torque_j[l] = &bonds_.torque_j[b[l]];
+  }
+  using V = LaneVec3<D>;
+  const BondLanesInput<D> in{V::gather(xi),   V::gather(xj),  V::gather(vi), V::gather(vj),
+                             V::gather(wi),   V::gather(wj),  D::gather(ri), D::gather(rj),
+                             D::gather(rest), D::gather(mass)};
+  V u = V::gather(shear_in);
+  const auto r = bond_brittle_force_lanes(options_.bond, in, u, dt);
+  u.scatter(shear);
+  r.force_on_i.scatter(force);
+  r.torque_i.scatter(torque_i);
+  r.torque_j.scatter(torque_j);
+  for (int l = 0; l < L; ++l) bond_failure_[b[l]] = static_cast<unsigned char>(r.failure[l]);
 }
 
 void Simulation::break_bonds() {

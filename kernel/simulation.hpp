@@ -182,6 +182,9 @@ class Simulation {
   void update_time_step();
   void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries);
   void compute_bond_forces();
+  void compute_bond(long b, double dt);
+  template <class D>
+  void compute_bond_lanes(const long* b, double dt);
   void break_bonds();
   void compute_contact_forces();
   void gather_forces();
