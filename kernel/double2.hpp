@@ -2,9 +2,11 @@
 // Two doubles in one SSE2 register, for evaluating a pair law on two pairs at once. Every
 // operation is the packed form of the scalar IEEE one (add, sub, mul, div, sqrt: correctly
 // rounded per lane) and the build has no FMA contraction (baseline x86-64), so each lane
-// gives the same bits as the scalar code doing the same operations in the same order.
+// gives the same bits as the scalar code doing the same operations in the same order. A build
+// for a CPU with FMA (-march=native) may contract the two differently: the test
+// BondLaw.LanesMatchScalarBitForBit says so if it does.
 // Why: the bond law is one long chain of dependent square roots and divisions; one bond at a
-// time leaves the core waiting on their latency (docs/performance.md, "Two bonds at once").
+// time leaves the core waiting on their latency (docs/performance.md, "Stop 17").
 #include <emmintrin.h>
 
 namespace rockdem::kernel {
