@@ -1,5 +1,5 @@
 // The lane bond laws must give the scalar law's bits in each lane: the kernel evaluates
-// bonds two at a time and its results may not depend on how bonds are paired.
+// bonds four (or two) at a time and its results may not depend on how bonds are grouped.
 #include <gtest/gtest.h>
 
 #include <cstring>
