@@ -19,10 +19,6 @@ struct Double2 {
   explicit Double2(__m128d x) : v(x) {}
   /// Both lanes the same value.
   explicit Double2(double x) : v(_mm_set1_pd(x)) {}
-  /// Lane 0 = a, lane 1 = b.
-  static Double2 lanes(double a, double b) { return Double2(_mm_set_pd(b, a)); }
-  double lane0() const { return _mm_cvtsd_f64(v); }
-  double lane1() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
   /// Lane l = v[l].
   static Double2 gather(const double* v) { return Double2(_mm_loadu_pd(v)); }
   void scatter(double* out) const { _mm_storeu_pd(out, v); }

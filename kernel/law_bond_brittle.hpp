@@ -2,6 +2,9 @@
 // Elastic perfectly brittle cohesive bond (seed paper, eqs. 11-15): linear springs k_n, k_T
 // until the tensile normal force exceeds R_n or the tangential force exceeds R_T, then the
 // bond is gone for good and the pair falls back to frictional contact.
+// The kernel evaluates it four bonds at a time through law_bond_brittle_lanes.hpp, which
+// repeats it operation for operation: a change here must be made there too (the test
+// BondLaw.LanesMatchScalarBitForBit fails until it is).
 #include <algorithm>
 #include <cmath>
 

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "kernel/law_bond_brittle_pair.hpp"
+#include "kernel/law_bond_brittle_lanes.hpp"
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/neighbor_list.hpp"
 #include "kernel/sphere_mesh_contact.hpp"
@@ -408,7 +408,7 @@ void Simulation::compute_bond_forces() {
   const bool listed = !asleep_.empty();
   const int* list = active_.bonds.data();
   const auto n = static_cast<long>(listed ? active_.bonds.size() : bonds_.size());
-  // Four bonds at a time, one per SIMD lane (law_bond_brittle_pair.hpp: bit for bit the
+  // Four bonds at a time, one per SIMD lane (law_bond_brittle_lanes.hpp: bit for bit the
   // scalar law, so the grouping cannot change a result); a group with broken bonds does what
   // is left two at a time or alone. Guided chunks in every particle and pair loop: each writes
   // per-item outputs and reduces only with max and min, so any split of the items gives the same
@@ -456,7 +456,7 @@ template <class D>
 void Simulation::compute_bond_lanes(const long* b, double dt) {
   constexpr int L = D::kLanes;
   const auto& p = particles_;
-  const Vec3 *xi[L], *xj[L], *vi[L], *vj[L], *wi[L], *wj[L], *shear_in[L];
+  const Vec3 *xi[L], *xj[L], *vi[L], *vj[L], *wi[L], *wj[L];
   double ri[L], rj[L], rest[L], mass[L];
   Vec3 *shear[L], *force[L], *torque_i[L], *torque_j[L];
   for (int l = 0; l < L; ++l) {
@@ -466,7 +466,7 @@ void Simulation::compute_bond_lanes(const long* b, double dt) {
     wi[l] = &p.angular_velocity[i], wj[l] = &p.angular_velocity[j];
     ri[l] = p.radius[i], rj[l] = p.radius[j];
     rest[l] = bond_rest_[b[l]], mass[l] = bond_reduced_mass_[b[l]];
-    shear[l] = &bonds_.shear[b[l]], shear_in[l] = shear[l];
+    shear[l] = &bonds_.shear[b[l]];
     force[l] = &bonds_.force[b[l]];
     torque_i[l] = &bonds_.torque_i[b[l]], torque_j[l] = &bonds_.torque_j[b[l]];
   }
@@ -474,7 +474,7 @@ void Simulation::compute_bond_lanes(const long* b, double dt) {
   const BondLanesInput<D> in{V::gather(xi),   V::gather(xj),  V::gather(vi), V::gather(vj),
                              V::gather(wi),   V::gather(wj),  D::gather(ri), D::gather(rj),
                              D::gather(rest), D::gather(mass)};
-  V u = V::gather(shear_in);
+  V u = V::gather(shear);
   const auto r = bond_brittle_force_lanes(options_.bond, in, u, dt);
   u.scatter(shear);
   r.force_on_i.scatter(force);

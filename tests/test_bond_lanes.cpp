@@ -5,7 +5,7 @@
 #include <cstring>
 #include <random>
 
-#include "kernel/law_bond_brittle_pair.hpp"
+#include "kernel/law_bond_brittle_lanes.hpp"
 
 using namespace rockdem::kernel;
 
