@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -133,13 +134,27 @@ Specimen import_packing(const SpecimenConfig& c) {
 
 }  // namespace
 
+namespace {
+
+// Counts in messages come from estimates that a hostile or mistyped config can make
+// astronomically large (or infinite): converting those to an integer type is undefined.
+std::string format_count(double n) {
+  if (!std::isfinite(n)) return "unboundedly many";
+  if (n < 1e15) return std::to_string(static_cast<long long>(n));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", n);
+  return text;
+}
+
+}  // namespace
+
 std::string memory_problem(double n) {
   const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
   if (n * kBytesPerParticle <= 0.8 * memory) return "";
-  return "the specimen would need about " + std::to_string(static_cast<long long>(n)) +
-         " particles (" + std::to_string(static_cast<long long>(n * kBytesPerParticle / 1e9)) +
+  return "the specimen would need about " + format_count(n) + " particles (" +
+         format_count(n * kBytesPerParticle / 1e9) +
          " GB), more than this machine's memory allows (" +
-         std::to_string(static_cast<long long>(0.8 * memory / kBytesPerParticle)) +
+         format_count(0.8 * memory / kBytesPerParticle) +
          " particles); use a larger radius or a smaller specimen";
 }
 

@@ -55,6 +55,8 @@ Dimension add(Dimension a, Dimension b) {
   return {a.length + b.length, a.mass + b.mass, a.time + b.time};
 }
 
+constexpr long kMaxExponent = 12;
+
 // Parses "kg/m^3", "N/m", "1/s", "N*m", "m/s^2": each '/' divides by the next factor only.
 Unit parse_unit(const std::string& text) {
   Unit total{1.0, dim::kNone};
@@ -72,9 +74,15 @@ Unit parse_unit(const std::string& text) {
     if (auto caret = factor.find('^'); caret != std::string::npos) {
       const std::string exponent = factor.substr(caret + 1);
       char* rest = nullptr;
-      power = static_cast<int>(std::strtol(exponent.c_str(), &rest, 10));
+      const long value = std::strtol(exponent.c_str(), &rest, 10);
       if (exponent.empty() || *rest != '\0')
         throw std::invalid_argument("malformed exponent in unit '" + text + "'");
+      // No physical unit needs more; larger exponents would overflow the dimension counts.
+      if (value < -kMaxExponent || value > kMaxExponent)
+        throw std::invalid_argument("exponent in unit '" + text + "' is outside [-" +
+                                    std::to_string(kMaxExponent) + ", " +
+                                    std::to_string(kMaxExponent) + "]");
+      power = static_cast<int>(value);
       factor = factor.substr(0, caret);
     }
     const Unit u = lookup(factor);

@@ -40,3 +40,11 @@ TEST(Units, MalformedInputIsAnError) {
   EXPECT_THROW(parse_quantity("5 m^x"), std::invalid_argument);
   EXPECT_THROW(parse_quantity("5 N//m"), std::invalid_argument);
 }
+
+// An exponent near INT_MAX used to overflow the dimension counts (undefined behaviour).
+TEST(Units, HugeExponentIsAnError) {
+  EXPECT_NO_THROW(parse_quantity("5 m^12"));
+  EXPECT_THROW(parse_quantity("5 N^2147483647"), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("5 m/s^-2147483648"), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("5 m^13"), std::invalid_argument);
+}

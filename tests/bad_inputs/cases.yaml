@@ -21,6 +21,7 @@
 - {kind: ucs, file: ucs/zero_density.yaml, expect: "'material.density'"}
 - {kind: ucs, file: ucs/radius_too_large.yaml, expect: "fewer than 4 particles"}
 - {kind: ucs, file: ucs/too_many_particles.yaml, expect: "more than this machine's memory"}
+- {kind: ucs, file: ucs/astronomical_particles.yaml, expect: "more than this machine's memory"}
 - {kind: ucs, file: ucs/bad_shape.yaml, expect: "not one of cylinder | disc | prism | box"}
 - {kind: ucs, file: ucs/missing_packing_file.yaml, expect: "not found"}
 - {kind: ucs, file: ucs/malformed_yaml.yaml, expect: "malformed YAML"}
