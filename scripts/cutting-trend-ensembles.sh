@@ -5,8 +5,9 @@
 #   depth       linear pick cut (cases/pick_sandstone/linear.yaml, 150 mm wide block) at
 #               DEPTHS (mm; default 4 6 8 10), attack 50 deg, radius 2 mm
 #   attack      the same at 8 mm and ATTACKS (deg; default 40 50 60)
-#   resolution  the same at 8 mm, 50 deg and RADII (mm; default 1.6 2 2.5; stop 17 added 1.25 on packings 1-2): Huang's scaling
-#               keeps the rock's macro properties, only the grain size changes
+#   resolution  the same at 50 deg and RADII (mm; default 1.6 2 2.5; stop 17 added 1.25 on
+#               packings 1-2), at each depth of RES_DEPTHS (mm; default 8; stop 18 added 4):
+#               Huang's scaling keeps the rock's macro properties, only the grain size changes
 #   spacing     the disc case (cases/disc_granite/disc.yaml) at SPACINGS (mm; default 40 60 80)
 # The point the three pick studies share (8 mm, 50 deg, 2 mm) is cut once, in OUT/base.
 # usage: [STUDIES="depth attack resolution spacing"] [SEEDS=4] [DISC_SEEDS=3]
@@ -114,7 +115,7 @@ pick_study() {  # study label-values (depth|attack|radius): runs, collects, summ
     case $study in
       depth) run_pick "$v" 50 2; pick_rows "$v" "$(pick_folder "$v" 50 2)" ;;
       attack) run_pick 8 "$v" 2; pick_rows "$v" "$(pick_folder 8 "$v" 2)" ;;
-      resolution) run_pick 8 50 "$v"; pick_rows "$v" "$(pick_folder 8 50 "$v")" ;;
+      resolution*) run_pick "$res_depth" 50 "$v"; pick_rows "$v" "$(pick_folder "$res_depth" 50 "$v")" ;;
     esac >> "$csv"
   done
   echo "$study,n,cutting_N,cutting_se_N,normal_N,normal_se_N,evans_N,goktan_N,spheres,wall_s" > "$summary"
@@ -143,14 +144,17 @@ wants attack && {
       '' every ::1 using 1:(\$5/1e3):(\$6/1e3) with yerrorlines title 'DEM normal'"
 }
 # shellcheck disable=SC2086
-wants resolution && {
-  pick_study resolution ${RADII:-1.6 2 2.5}
-  plot "$out/cutting_resolution150.png" \
-    'Linear pick cut, 8 mm, 150 mm block: mean forces against particle radius (mean +- s.e.)' \
-    'particle radius (mm)' "[1.1:2.7] [0:] '$out/resolution_summary.csv' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM cutting', \
+wants resolution && for res_depth in ${RES_DEPTHS:-8}; do
+  # The 8 mm study keeps its stop-17 file names; other depths carry theirs (resolution_d4).
+  name=resolution
+  [[ $res_depth != 8 ]] && name=resolution_d$res_depth
+  pick_study "$name" ${RADII:-1.6 2 2.5}
+  plot "$out/cutting_${name}150.png" \
+    "Linear pick cut, $res_depth mm, 150 mm block: mean forces against particle radius (mean +- s.e.)" \
+    'particle radius (mm)' "[1.1:2.7] [0:] '$out/${name}_summary.csv' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM cutting', \
       '' every ::1 using 1:(\$5/1e3):(\$6/1e3) with yerrorlines title 'DEM normal', \
       '' every ::1 using 1:(\$7/1e3) with lines title 'Evans'"
-}
+done
 wants spacing && {
   csv="$out/cutting_spacing150.csv"
   echo "spacing,seed,rolling_N,normal_N,side_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,spheres,wall_s" > "$csv"
