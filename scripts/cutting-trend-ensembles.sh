@@ -9,8 +9,10 @@
 #               packings 1-2), at each depth of RES_DEPTHS (mm; default 8; stop 18 added 4):
 #               Huang's scaling keeps the rock's macro properties, only the grain size changes
 #   spacing     the disc case (cases/disc_granite/disc.yaml) at SPACINGS (mm; default 40 60 80)
+#   disc_resolution  the disc case at its 60 mm spacing and DISC_RADII (mm; default 2.5 2; the
+#               case's own radius, 2.5 mm, is the spacing study's point)
 # The point the three pick studies share (8 mm, 50 deg, 2 mm) is cut once, in OUT/base.
-# usage: [STUDIES="depth attack resolution spacing"] [SEEDS=4] [DISC_SEEDS=3]
+# usage: [STUDIES="depth attack resolution spacing disc_resolution"] [SEEDS=4] [DISC_SEEDS=3]
 #        cutting-trend-ensembles.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [JOBS]
 # Cuts already in OUTPUT_FOLDER are kept (an interrupted study resumes); COLLECT_ONLY=1 runs
 # nothing and only collects, summarizes and plots what is there. Writes
@@ -22,7 +24,7 @@ out=${2:-results/trend_ensembles}
 jobs=${3:-2}
 seeds=${SEEDS:-4}
 disc_seeds=${DISC_SEEDS:-3}
-studies=${STUDIES:-depth attack resolution spacing}
+studies=${STUDIES:-depth attack resolution spacing disc_resolution}
 root=$(cd "$(dirname "$0")/.." && pwd)
 ensemble="$root/scripts/cutting-ensemble.sh"
 mkdir -p "$out"
@@ -41,10 +43,16 @@ run_pick() {  # depth attack radius
   EXTRA="$extra" WIDTH=150mm VARIANTS=default bash "$ensemble" "$rockdem" "$(pick_folder "$@")" \
     "$seeds" "$jobs" > /dev/null
 }
-run_disc() {  # spacing
+# folder for a disc cut at spacing (mm) and radius (mm, the case's 2.5 unless given)
+disc_folder() {
+  if [[ ${2:-2.5} == 2.5 ]]; then echo "$out/s$1"; else echo "$out/s$1_r$2"; fi
+}
+run_disc() {  # spacing [radius]
   [[ ${COLLECT_ONLY:-0} == 1 ]] && return 0
-  CASE=cases/disc_granite/disc.yaml EXTRA="--set motion.spacing=$1mm" VARIANTS=default \
-    bash "$ensemble" "$rockdem" "$out/s$1" "$disc_seeds" "$jobs" > /dev/null
+  local extra="--set motion.spacing=$1mm"
+  [[ ${2:-2.5} != 2.5 ]] && extra+=" --set rock.radius=$2mm"
+  CASE=cases/disc_granite/disc.yaml EXTRA="$extra" VARIANTS=default \
+    bash "$ensemble" "$rockdem" "$(disc_folder "$@")" "$disc_seeds" "$jobs" > /dev/null
 }
 
 # One number from a result file: "  key: value" or "key: value" (first match).
@@ -151,7 +159,7 @@ wants resolution && for res_depth in ${RES_DEPTHS:-8}; do
   pick_study "$name" ${RADII:-1.6 2 2.5}
   plot "$out/cutting_${name}150.png" \
     "Linear pick cut, $res_depth mm, 150 mm block: mean forces against particle radius (mean +- s.e.)" \
-    'particle radius (mm)' "[1.1:2.7] [0:] '$out/${name}_summary.csv' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM cutting', \
+    'particle radius (mm)' "[0.8:2.7] [0:] '$out/${name}_summary.csv' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM cutting', \
       '' every ::1 using 1:(\$5/1e3):(\$6/1e3) with yerrorlines title 'DEM normal', \
       '' every ::1 using 1:(\$7/1e3) with lines title 'Evans'"
 done
@@ -172,5 +180,18 @@ wants spacing && {
       '' every ::1 using 1:(\$8/1e3) with points pt 7 title 'DEM normal, first pass (mean)', \
       '' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM rolling, second pass', \
       '' every ::1 using 1:(\$10/1e3) with lines title 'CSM normal', '' every ::1 using 1:(\$9/1e3) with lines title 'CSM rolling'"
+}
+wants disc_resolution && {
+  csv="$out/cutting_disc_resolution150.csv"
+  echo "radius,seed,rolling_N,normal_N,side_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,spheres,wall_s" > "$csv"
+  for r in ${DISC_RADII:-2.5 2}; do
+    run_disc 60 "$r"
+    disc_rows "$r" "$(disc_folder 60 "$r")" >> "$csv"
+  done
+  summary="$out/disc_resolution_summary.csv"
+  echo "radius,n,rolling_N,rolling_se_N,normal_N,normal_se_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,spheres,wall_s" > "$summary"
+  summarize "$csv" 6 7 8 9 10 11 >> "$summary"
+  echo "== disc resolution (60 mm spacing; second pass, first pass in intact rock)"
+  column -s, -t "$summary"
 }
 echo "trend ensembles: $out"
