@@ -132,10 +132,6 @@ Specimen import_packing(const SpecimenConfig& c) {
   return s;
 }
 
-}  // namespace
-
-namespace {
-
 // Counts in messages come from estimates that a hostile or mistyped config can make
 // astronomically large (or infinite): converting those to an integer type is undefined.
 std::string format_count(double n) {
