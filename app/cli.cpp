@@ -38,7 +38,7 @@ std::string usage(const std::string& command) {
            common;
   if (command == "bench")
     return "usage: rockdem bench [--sizes N,N,..] [--threads N,N,..] [--steps N] [--shuffled]\n"
-           "                    [--morton] [--skips] [-o RESULT.yaml]\n"
+           "                    [--morton] [--skips] [--sse2] [-o RESULT.yaml]\n"
            "       rockdem bench CONFIG.yaml [--set key=value ...] [--threads N]\n"
            "Without a config: times the bonded kernel on elastically loaded sandstone cylinders\n"
            "(default 5,000, 20,000 and 100,000 spheres on 1 and 2 threads, 2,000 steps each):\n"
@@ -47,6 +47,7 @@ std::string usage(const std::string& command) {
            "  --shuffled         also time each size with the spheres in random memory order\n"
            "  --morton           also time each size with the spheres in Morton (Z-curve) order\n"
            "  --skips            also time each size rebuilding the neighbour lists every step\n"
+           "  --sse2             also time each size with the bond groups in SSE2, not AVX\n"
            "With a config: runs that UCS to post-peak and reports the whole-test time.\n" +
            common;
   if (command == "stability")
@@ -156,6 +157,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.bench_morton = true;
     } else if (a == "--skips" && c.command == "bench") {
       c.bench_skips = true;
+    } else if (a == "--sse2" && c.command == "bench") {
+      c.bench_sse2 = true;
     } else if (a == "--threads" && c.command == "bench") {
       c.bench_threads = value("--threads");
       if (c.bench_threads.find(',') == std::string::npos)

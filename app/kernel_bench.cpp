@@ -89,11 +89,18 @@ calibrate::LabConfig bench_config(long particles, calibrate::ParticleOrder order
   return c;
 }
 
+// What a comparison run does differently from the default kernel.
+struct Variant {
+  bool always_rebuild = false;  // rebuild the neighbour lists every step
+  bool sse2 = false;            // bond groups in two SSE2 registers, not one AVX register
+};
+
 BenchRun run_one(long particles, int threads, calibrate::ParticleOrder order, long steps,
-                 bool always_rebuild = false) {
+                 Variant variant = {}) {
   omp_set_num_threads(threads);
   auto c = bench_config(particles, order);
-  c.kernel.always_rebuild = always_rebuild;
+  c.kernel.always_rebuild = variant.always_rebuild;
+  c.kernel.avx_bonds = !variant.sse2;
   const auto t0 = std::chrono::steady_clock::now();
   calibrate::LabResult result;
   auto scene = calibrate::make_lab_scene(c, 2, &result);
@@ -113,7 +120,7 @@ BenchRun run_one(long particles, int threads, calibrate::ParticleOrder order, lo
   r.steps = steps;
   r.threads = threads;
   r.order = order;
-  r.variant = always_rebuild ? "rebuild every step" : "";
+  r.variant = variant.always_rebuild ? "rebuild every step" : variant.sse2 ? "SSE2 bonds" : "";
   r.probe_rate = probe_rate;
   r.seconds = std::chrono::duration<double>(t2 - t1).count();
   r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -243,10 +250,20 @@ int run_kernel_bench(const CommandLine& cl) {
     }
     if (cl.bench_skips) {  // what skipping the neighbour search while nothing moves saves
       runs.push_back(run_one(n, static_cast<int>(threads.front()),
-                             calibrate::ParticleOrder::kCellSlabs, steps, true));
+                             calibrate::ParticleOrder::kCellSlabs, steps,
+                             {.always_rebuild = true}));
       print(runs.back());
       if (runs.back().checksum != runs[first].checksum)
         std::printf("bench: WARNING: rebuilding every step changed the result\n");
+    }
+    if (cl.bench_sse2) {  // the same groups of four bonds in SSE2 instead of AVX
+      runs.push_back(run_one(n, static_cast<int>(threads.front()),
+                             calibrate::ParticleOrder::kCellSlabs, steps, {.sse2 = true}));
+      print(runs.back());
+      if (runs.back().checksum != runs[first].checksum)
+        std::printf("bench: WARNING: SSE2 bond groups changed the result\n");
+      std::printf("bench: %ld spheres, AVX bond groups over SSE2: kernel %.2fx\n",
+                  runs[first].particles, runs.back().seconds / runs[first].seconds);
     }
   }
   std::vector<std::pair<long, double>> bandwidth;

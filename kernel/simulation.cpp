@@ -51,6 +51,7 @@ Simulation::Simulation(Particles particles, const SimulationOptions& options)
   }
   bonded_to_.resize(particles_.size());
   damping_work_.assign(particles_.size(), 0.0);
+  use_avx_ = options_.avx_bonds && avx_bond_lanes_available();
 }
 
 double Simulation::time_step() const { return dt_; }
@@ -414,24 +415,29 @@ void Simulation::compute_bond_forces() {
   // per-item outputs and reduces only with max and min, so any split of the items gives the same
   // bits. Static halves left the faster thread waiting: on this VM one vCPU runs the kernel 12-33 %
   // slower than the other (docs/performance.md, "Load balance").
-  constexpr long kLanes = Double4::kLanes;
-  const long groups = (n + kLanes - 1) / kLanes;
-#pragma omp parallel for schedule(guided, 64) if (n > options_.parallel_threshold)
+  constexpr long kGroup = kAvxBondLanes;
+  static_assert(kGroup % Double4::kLanes == 0);
+  const long groups = (n + kGroup - 1) / kGroup;
+  const bool avx_bonds = use_avx_;
+  const BondArraysView view = bond_arrays_view();
+#pragma omp parallel for schedule(guided, 32) if (n > options_.parallel_threshold)
   for (long group = 0; group < groups; ++group) {
-    long intact[kLanes];
+    long intact[kGroup];
     int count = 0;
-    for (long item = group * kLanes; item < std::min(n, (group + 1) * kLanes); ++item) {
+    for (long item = group * kGroup; item < std::min(n, (group + 1) * kGroup); ++item) {
       const long b = listed ? list[item] : item;
       if (bond_intact_[b]) intact[count++] = b;
     }
-    if (count == kLanes) {
-      compute_bond_lanes<Double4>(intact, dt);
+    int done = 0;
+    if (count == kGroup && avx_bonds) {
+      compute_bond_group_avx(options_.bond, view, intact, dt);
       continue;
     }
-    int done = 0;
-    if (count >= 2) {
-      compute_bond_lanes<Double2>(intact, dt);
-      done = 2;
+    for (; done + Double4::kLanes <= count; done += Double4::kLanes)
+      compute_bond_lanes<Double4>(intact + done, dt);
+    if (count - done >= 2) {
+      compute_bond_lanes<Double2>(intact + done, dt);
+      done += 2;
     }
     for (int c = done; c < count; ++c) compute_bond(intact[c], dt);
   }
@@ -450,6 +456,23 @@ void Simulation::compute_bond(long b, double dt) {
   bonds_.force[b] = r.force_on_i;
   bonds_.torque_i[b] = k.arm_i * lever;
   bonds_.torque_j[b] = k.arm_j * lever;
+}
+
+BondArraysView Simulation::bond_arrays_view() {
+  auto& p = particles_;
+  return {p.position.data()->data(),
+          p.velocity.data()->data(),
+          p.angular_velocity.data()->data(),
+          p.radius.data(),
+          bonds_.i.data(),
+          bonds_.j.data(),
+          bond_rest_.data(),
+          bond_reduced_mass_.data(),
+          bonds_.shear.data()->data(),
+          bonds_.force.data()->data(),
+          bonds_.torque_i.data()->data(),
+          bonds_.torque_j.data()->data(),
+          bond_failure_.data()};
 }
 
 template <class D>

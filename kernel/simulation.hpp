@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/bond_lanes_avx.hpp"
 #include "kernel/law_bond_brittle.hpp"
 #include "kernel/law_contact_frictional.hpp"
 #include "kernel/law_rolling_resistance.hpp"
@@ -185,6 +186,7 @@ class Simulation {
   void compute_bond(long b, double dt);
   template <class D>
   void compute_bond_lanes(const long* b, double dt);
+  BondArraysView bond_arrays_view();
   void break_bonds();
   void compute_contact_forces();
   void gather_forces();
@@ -227,6 +229,7 @@ class Simulation {
   std::vector<std::vector<int>> bonded_to_;  // per particle: bond indices (for exclusion)
   int intact_bonds_ = 0;
   bool bond_gather_dirty_ = true;
+  bool use_avx_ = false;  // options_.avx_bonds and the CPU has AVX
 
   // Per-candidate results of the wall and tool passes, kept between steps so that these
   // passes allocate nothing once their candidate lists have reached full size.

@@ -38,6 +38,10 @@ struct SimulationOptions {
   /// Rebuild the neighbour lists every step instead of only once something has moved half
   /// the skin: for benchmarks measuring what the skin saves; results do not change.
   bool always_rebuild = false;
+  /// Evaluate groups of four intact bonds in one AVX register where the CPU has AVX (checked at
+  /// run time); false uses two SSE2 registers. Results are identical bit for bit either way
+  /// (kernel/bond_lanes_avx.hpp); the switch is for benchmarks comparing the two.
+  bool avx_bonds = true;
   /// Loops over fewer items than this run on one thread: a parallel region costs a few
   /// microseconds, the work of a few hundred sphere updates. 1,024 measured 1.4x faster than
   /// 4,096 on a 3,900-sphere cutting block and no slower than 256 (docs/performance.md).

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "kernel/bond_lanes_avx.hpp"
 #include "kernel/law_bond_brittle_lanes.hpp"
 
 using namespace rockdem::kernel;
@@ -84,7 +85,80 @@ void expect_lanes_match(const BondBrittleParams& p, const ScalarBond* b, double 
   }
 }
 
+// Runs the AVX bond group (the kernel's entry point, on particle and bond arrays) on
+// kAvxBondLanes bonds and the scalar law on each, and compares every output bit for bit.
+void expect_avx_group_matches(const BondBrittleParams& p, const ScalarBond* b, double dt) {
+  constexpr int L = kAvxBondLanes;
+  // Particles 2l and 2l + 1 are bond l's ends, in reverse order for odd l (the group reads
+  // through the bond's indices, not in order).
+  std::vector<Vec3> x(2 * L), v(2 * L), w(2 * L), shear(L), force(L), torque_i(L), torque_j(L);
+  std::vector<double> radius(2 * L), rest(L), mass(L);
+  std::vector<int> i(L), j(L);
+  std::vector<unsigned char> failure(L, 9);
+  std::vector<long> bonds(L);
+  for (int l = 0; l < L; ++l) {
+    const int a = l % 2 ? 2 * l + 1 : 2 * l, c = l % 2 ? 2 * l : 2 * l + 1;
+    x[a] = b[l].xi, x[c] = b[l].xj, v[a] = b[l].vi, v[c] = b[l].vj, w[a] = b[l].wi, w[c] = b[l].wj;
+    radius[a] = b[l].ri, radius[c] = b[l].rj;
+    const long k = L - 1 - l;  // lane l is bond k: the group reads through the list given
+    bonds[l] = k;
+    i[k] = a, j[k] = c;
+    shear[k] = b[l].shear, rest[k] = b[l].rest, mass[k] = b[l].mass;
+  }
+  const BondArraysView view{x.data()->data(),
+                            v.data()->data(),
+                            w.data()->data(),
+                            radius.data(),
+                            i.data(),
+                            j.data(),
+                            rest.data(),
+                            mass.data(),
+                            shear.data()->data(),
+                            force.data()->data(),
+                            torque_i.data()->data(),
+                            torque_j.data()->data(),
+                            failure.data()};
+  compute_bond_group_avx(p, view, bonds.data(), dt);
+  for (int l = 0; l < L; ++l) {
+    const ScalarBond& s = b[l];
+    const long k = bonds[l];
+    Vec3 scalar_shear = s.shear;
+    const auto kin = sphere_pair_kinematics(s.xi, s.xj, s.ri, s.rj, s.vi, s.vj, s.wi, s.wj);
+    const auto r = bond_brittle_force(p, kin, s.rest, scalar_shear, s.mass, dt);
+    const Vec3 lever = kin.normal.cross(r.force_on_i);
+    ASSERT_TRUE(same_bits(force[k], r.force_on_i)) << "AVX lane " << l;
+    ASSERT_TRUE(same_bits(torque_i[k], Vec3(kin.arm_i * lever))) << "AVX lane " << l;
+    ASSERT_TRUE(same_bits(torque_j[k], Vec3(kin.arm_j * lever))) << "AVX lane " << l;
+    ASSERT_TRUE(same_bits(shear[k], scalar_shear)) << "AVX lane " << l;
+    ASSERT_EQ(failure[k], static_cast<unsigned char>(r.failure)) << "AVX lane " << l;
+  }
+}
+
 }  // namespace
+
+TEST(BondLaw, AvxLanesMatchScalarBitForBit) {
+  if (!avx_bond_lanes_available()) GTEST_SKIP() << "no AVX on this CPU or in this build";
+  std::mt19937_64 rng(20261218);
+  const BondBrittleParams plain{1e6, 4e5, 1.0, 6.0, 0.0, 0.0};
+  const BondBrittleParams viscous_friction{1e6, 4e5, 1.0, 6.0, 0.3, 0.5};
+  int outcomes[3] = {0, 0, 0};
+  for (int trial = 0; trial < 10000; ++trial) {
+    ScalarBond b[kAvxBondLanes];
+    for (int l = 0; l < kAvxBondLanes; ++l) b[l] = random_bond(rng, (trial + l) % 3);
+    expect_avx_group_matches(trial % 2 ? plain : viscous_friction, b, 1e-7);
+    if (HasFatalFailure()) return;
+    for (const auto& bond : b) {
+      Vec3 shear = bond.shear;
+      const auto k = sphere_pair_kinematics(bond.xi, bond.xj, bond.ri, bond.rj, bond.vi, bond.vj,
+                                            bond.wi, bond.wj);
+      ++outcomes[static_cast<int>(
+          bond_brittle_force(plain, k, bond.rest, shear, 1.0, 1e-7).failure)];
+    }
+  }
+  EXPECT_GT(outcomes[0], 1000);  // intact
+  EXPECT_GT(outcomes[1], 1000);  // tensile
+  EXPECT_GT(outcomes[2], 1000);  // shear
+}
 
 TEST(BondLaw, LanesMatchScalarBitForBit) {
   std::mt19937_64 rng(20261215);

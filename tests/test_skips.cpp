@@ -75,3 +75,24 @@ TEST(Skips, ElasticOnlyProbeGivesTheFullTestsModulus) {
   EXPECT_NEAR(elastic.response.poisson, full.response.poisson, 0.005);
   EXPECT_LT(elastic.steps, 0.5 * full.steps);
 }
+
+// The bond groups in one AVX register or two SSE2 registers: the same bits through the peak,
+// with bonds breaking and groups falling back to fewer lanes (kernel/bond_lanes_avx.hpp).
+TEST(Kernel, AvxAndSse2BondGroupsGiveTheSameBits) {
+  if (!kernel::avx_bond_lanes_available()) GTEST_SKIP() << "no AVX on this CPU or in this build";
+  auto run = [](bool avx) {
+    auto c = small_ucs(0.7);
+    c.kernel.avx_bonds = avx;
+    return calibrate::run_ucs(c);
+  };
+  const auto avx = run(true), sse2 = run(false);
+  ASSERT_FALSE(avx.curve.empty());
+  EXPECT_GT(avx.curve.back().tensile_breaks, 0);
+  EXPECT_EQ(avx.steps, sse2.steps);
+  EXPECT_EQ(avx.curve.back().tensile_breaks, sse2.curve.back().tensile_breaks);
+  EXPECT_EQ(avx.curve.back().shear_breaks, sse2.curve.back().shear_breaks);
+  EXPECT_EQ(avx.energy.kinetic, sse2.energy.kinetic);
+  EXPECT_EQ(avx.sigma_c, sse2.sigma_c);
+  EXPECT_EQ(avx.E, sse2.E);
+  EXPECT_EQ(avx.nu, sse2.nu);
+}
