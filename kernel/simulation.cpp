@@ -216,18 +216,16 @@ double Simulation::coordination_number() const {
 
 namespace {
 // Adds to f and t what particle a receives from its pairs; entries are 2 k + side, side 1
-// meaning a is the pair's j.
+// meaning a is the pair's j. Without a branch: the side is as good as random, and a
+// mispredicted branch per entry cost more than the sums. f + (-1) F is f - F bit for bit.
 inline void gather_pairs(const PairArrays& pairs, const std::vector<int>& start,
                          const std::vector<int>& entries, long a, Vec3& f, Vec3& t) {
+  const Vec3* const torques[2] = {pairs.torque_i.data(), pairs.torque_j.data()};
+  constexpr double kSign[2] = {1.0, -1.0};
   for (int e = start[a]; e < start[a + 1]; ++e) {
-    const int k = entries[e] >> 1;
-    if (entries[e] & 1) {
-      f -= pairs.force[k];
-      t += pairs.torque_j[k];
-    } else {
-      f += pairs.force[k];
-      t += pairs.torque_i[k];
-    }
+    const int k = entries[e] >> 1, side = entries[e] & 1;
+    f += kSign[side] * pairs.force[k];
+    t += torques[side][k];
   }
 }
 }  // namespace
@@ -721,6 +719,44 @@ void Simulation::move_tools() {
   }
 }
 
+void Simulation::integrate_sphere(long a, double dt, double alpha, bool orient) {
+  auto& p = particles_;
+  Vec3 f = p.force[a], t = p.torque[a];
+  Vec3 f_damp = Vec3::Zero(), t_damp = Vec3::Zero();
+  if (alpha > 0.0) {
+    // Cundall: oppose each velocity component's sign. The sign is that of the velocity at t,
+    // v(t - dt/2) + a dt/2 (as Yade's NewtonIntegrator); the half-step velocity alone lags,
+    // and near the stability limit, where it flips every step, it feeds energy in.
+    const Vec3 v_now = p.velocity[a] + (0.5 * dt / p.mass[a]) * f;
+    const Vec3 w_now = p.angular_velocity[a] + (0.5 * dt / p.inertia[a]) * t;
+    for (int d = 0; d < 3; ++d) {
+      const double v = v_now[d], w = w_now[d];
+      f_damp[d] = -alpha * std::abs(f[d]) * ((v > 0) - (v < 0));
+      t_damp[d] = -alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
+    }
+    f += f_damp;
+    t += t_damp;
+  }
+  const Vec3 v_before = p.velocity[a], w_before = p.angular_velocity[a];
+  p.velocity[a] += f / p.mass[a] * dt;             // eqs. 3-4
+  p.position[a] += p.velocity[a] * dt;             // eq. 5
+  p.angular_velocity[a] += t / p.inertia[a] * dt;  // eqs. 6-7
+  // Damping power at t, with the velocity at t as the mean of the two half steps.
+  if (alpha > 0.0)
+    damping_work_[a] -=
+        0.5 * dt *
+        (f_damp.dot(v_before + p.velocity[a]) + t_damp.dot(w_before + p.angular_velocity[a]));
+  const Vec3 dtheta = p.angular_velocity[a] * dt;  // eq. 8
+  p.total_rotation[a] += dtheta;
+  if (orient) {
+    const double angle = dtheta.norm();
+    if (angle > 0.0)
+      p.orientation[a] =
+          (Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle)) * p.orientation[a])
+              .normalized();
+  }
+}
+
 void Simulation::integrate() {
   auto& p = particles_;
   const double dt = dt_;
@@ -731,57 +767,32 @@ void Simulation::integrate() {
   const int* list = active_.particles.data();
   const auto n = static_cast<long>(p.size());
   const auto visited = static_cast<long>(listed ? active_.particles.size() : p.size());
+  // Blocks of spheres: all updated, then all checked. Measured 2 ns per sphere faster than
+  // updating and checking each in turn (docs/performance.md, "Stop 20").
+  constexpr long kBlock = 8;
+  const long blocks = (visited + kBlock - 1) / kBlock;
   double max_disp2 = 0.0;
   long bad = n, outside = n;
-#pragma omp parallel for schedule(guided, 256) if (visited > options_.parallel_threshold) \
-    reduction(max                                                                         \
-              : max_disp2) reduction(min                                                  \
+#pragma omp parallel for schedule(guided, 32) if (visited > options_.parallel_threshold) \
+    reduction(max                                                                        \
+              : max_disp2) reduction(min                                                 \
                                      : bad, outside)
-  for (long item = 0; item < visited; ++item) {
-    const long a = listed ? list[item] : item;
-    if (p.fixed[a]) {  // held spheres may be moved by a boundary condition: they count too
+  for (long block = 0; block < blocks; ++block) {
+    const long first = block * kBlock, last = std::min(visited, first + kBlock);
+    for (long item = first; item < last; ++item) {
+      const long a = listed ? list[item] : item;
+      if (!p.fixed[a]) integrate_sphere(a, dt, alpha, orient);
+    }
+    for (long item = first; item < last; ++item) {
+      const long a = listed ? list[item] : item;
+      // Held spheres may be moved by a boundary condition: their displacement counts too.
       max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
-      continue;
+      if (p.fixed[a]) continue;
+      const bool finite = p.position[a].allFinite() && p.velocity[a].allFinite() &&
+                          p.angular_velocity[a].allFinite();
+      if (!finite) bad = std::min(bad, a);
+      if (check_domain && !options_.domain.contains(p.position[a])) outside = std::min(outside, a);
     }
-    Vec3 f = p.force[a], t = p.torque[a];
-    Vec3 f_damp = Vec3::Zero(), t_damp = Vec3::Zero();
-    if (alpha > 0.0) {
-      // Cundall: oppose each velocity component's sign. The sign is that of the velocity at t,
-      // v(t - dt/2) + a dt/2 (as Yade's NewtonIntegrator); the half-step velocity alone lags,
-      // and near the stability limit, where it flips every step, it feeds energy in.
-      const Vec3 v_now = p.velocity[a] + (0.5 * dt / p.mass[a]) * f;
-      const Vec3 w_now = p.angular_velocity[a] + (0.5 * dt / p.inertia[a]) * t;
-      for (int d = 0; d < 3; ++d) {
-        const double v = v_now[d], w = w_now[d];
-        f_damp[d] = -alpha * std::abs(f[d]) * ((v > 0) - (v < 0));
-        t_damp[d] = -alpha * std::abs(t[d]) * ((w > 0) - (w < 0));
-      }
-      f += f_damp;
-      t += t_damp;
-    }
-    const Vec3 v_before = p.velocity[a], w_before = p.angular_velocity[a];
-    p.velocity[a] += f / p.mass[a] * dt;             // eqs. 3-4
-    p.position[a] += p.velocity[a] * dt;             // eq. 5
-    p.angular_velocity[a] += t / p.inertia[a] * dt;  // eqs. 6-7
-    // Damping power at t, with the velocity at t as the mean of the two half steps.
-    if (alpha > 0.0)
-      damping_work_[a] -=
-          0.5 * dt *
-          (f_damp.dot(v_before + p.velocity[a]) + t_damp.dot(w_before + p.angular_velocity[a]));
-    const Vec3 dtheta = p.angular_velocity[a] * dt;  // eq. 8
-    p.total_rotation[a] += dtheta;
-    if (orient) {
-      const double angle = dtheta.norm();
-      if (angle > 0.0)
-        p.orientation[a] =
-            (Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle)) * p.orientation[a])
-                .normalized();
-    }
-    const bool finite =
-        p.position[a].allFinite() && p.velocity[a].allFinite() && p.angular_velocity[a].allFinite();
-    if (!finite) bad = std::min(bad, a);
-    if (check_domain && !options_.domain.contains(p.position[a])) outside = std::min(outside, a);
-    max_disp2 = std::max(max_disp2, (p.position[a] - position_at_rebuild_[a]).squaredNorm());
   }
   if (bad < n) report_instability(static_cast<int>(bad), "has a non-finite state");
   if (outside < n) {

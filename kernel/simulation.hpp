@@ -196,6 +196,7 @@ class Simulation {
   void move_tools();
   double tool_travel_excess() const;
   void integrate();
+  void integrate_sphere(long a, double dt, double alpha, bool orient);
   [[noreturn]] void report_instability(int particle, const char* what) const;
   [[noreturn]] void report_fast_wall(const Wall& w) const;
   [[noreturn]] void report_fast_tool(const Tool& t, double travel) const;
