@@ -64,13 +64,13 @@ cost:
   laboratory_tests: 39  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 39  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 523.6786625709999  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 309.4373018  # this invocation
+  dem_seconds: 373.88259572199991  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 226.64956477999999  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 278ffe6
-  date: 2026-12-17T22:45:51Z
+  commit: e459cda
+  date: 2026-12-18T08:33:18Z
   target_file: data/targets/granite.yaml
   command: build/rockdem calibrate data/targets/granite.yaml -o data/params/granite.yaml --threads 2
   inputs:

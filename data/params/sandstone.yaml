@@ -64,13 +64,13 @@ cost:
   laboratory_tests: 36  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 36  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 364.45900597000002  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 218.55578758499999  # this invocation
+  dem_seconds: 282.22980825100001  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 169.596898783  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 278ffe6
-  date: 2026-12-17T22:40:41Z
+  commit: e459cda
+  date: 2026-12-18T08:29:30Z
   target_file: data/targets/sandstone.yaml
   command: build/rockdem calibrate data/targets/sandstone.yaml -o data/params/sandstone.yaml --threads 2
   inputs:
