@@ -456,20 +456,20 @@ void Simulation::compute_bond(long b, double dt) {
   bonds_.torque_j[b] = k.arm_j * lever;
 }
 
+namespace {
+// The doubles of a Vec3 array (null for an empty one: data()->data() would call through null).
+template <class V>
+auto raw(V& v) {
+  return v.empty() ? nullptr : v.data()->data();
+}
+}  // namespace
+
 BondArraysView Simulation::bond_arrays_view() {
   auto& p = particles_;
-  return {p.position.data()->data(),
-          p.velocity.data()->data(),
-          p.angular_velocity.data()->data(),
-          p.radius.data(),
-          bonds_.i.data(),
-          bonds_.j.data(),
-          bond_rest_.data(),
-          bond_reduced_mass_.data(),
-          bonds_.shear.data()->data(),
-          bonds_.force.data()->data(),
-          bonds_.torque_i.data()->data(),
-          bonds_.torque_j.data()->data(),
+  return {raw(p.position),     raw(p.velocity),           raw(p.angular_velocity),
+          p.radius.data(),     bonds_.i.data(),           bonds_.j.data(),
+          bond_rest_.data(),   bond_reduced_mass_.data(), raw(bonds_.shear),
+          raw(bonds_.force),   raw(bonds_.torque_i),      raw(bonds_.torque_j),
           bond_failure_.data()};
 }
 
