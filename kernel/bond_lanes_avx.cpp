@@ -10,8 +10,7 @@
 namespace rockdem::kernel {
 namespace {
 
-using avx::DoubleAvx8;
-using Lane = DoubleAvx8;
+using Lane = avx::DoubleAvx8;
 constexpr int L = Lane::kLanes;
 static_assert(L == kAvxBondLanes);
 
@@ -21,20 +20,20 @@ bool avx_bond_lanes_available() { return __builtin_cpu_supports("avx"); }
 
 void compute_bond_group_avx(const BondBrittleParams& params, const BondArraysView& view,
                             const long* bonds, double dt) {
+  using avx::gather1, avx::gather3, avx::scatter3;
   long i[L], j[L];
   for (int l = 0; l < L; ++l) i[l] = view.i[bonds[l]], j[l] = view.j[bonds[l]];
-  const BondLanesInput<Lane> in{
-      gather3<Lane>(view.position, i), gather3<Lane>(view.position, j),
-      gather3<Lane>(view.velocity, i), gather3<Lane>(view.velocity, j),
-      gather3<Lane>(view.spin, i),     gather3<Lane>(view.spin, j),
-      gather1<Lane>(view.radius, i),   gather1<Lane>(view.radius, j),
-      gather1<Lane>(view.rest, bonds), gather1<Lane>(view.reduced_mass, bonds)};
-  LaneVec3<Lane> u = gather3<Lane>(view.shear, bonds);
+  const BondLanesInput<Lane> in{gather3(view.position, i), gather3(view.position, j),
+                                gather3(view.velocity, i), gather3(view.velocity, j),
+                                gather3(view.spin, i),     gather3(view.spin, j),
+                                gather1(view.radius, i),   gather1(view.radius, j),
+                                gather1(view.rest, bonds), gather1(view.reduced_mass, bonds)};
+  LaneVec3<Lane> u = gather3(view.shear, bonds);
   const auto r = bond_brittle_force_lanes(params, in, u, dt);
-  scatter3<Lane>(u, view.shear, bonds);
-  scatter3<Lane>(r.force_on_i, view.force, bonds);
-  scatter3<Lane>(r.torque_i, view.torque_i, bonds);
-  scatter3<Lane>(r.torque_j, view.torque_j, bonds);
+  scatter3(u, view.shear, bonds);
+  scatter3(r.force_on_i, view.force, bonds);
+  scatter3(r.torque_i, view.torque_i, bonds);
+  scatter3(r.torque_j, view.torque_j, bonds);
   for (int l = 0; l < L; ++l) view.failure[bonds[l]] = static_cast<unsigned char>(r.failure[l]);
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-// The four-bond lane law (law_bond_brittle_lanes.hpp) in one AVX register instead of two SSE2
-// registers, compiled in its own unit (kernel/bond_lanes_avx.cpp, built with -mavx) and chosen
-// at run time where the CPU has AVX. Packed AVX add, multiply, divide and square root are the
-// same correctly rounded IEEE operations as SSE2's and the unit is built without FMA, so each
+// The lane law (law_bond_brittle_lanes.hpp) on eight bonds in two AVX registers instead of four
+// in two SSE2 registers, compiled in its own unit (kernel/bond_lanes_avx.cpp, built with -mavx) and
+// chosen at run time where the CPU has AVX. Packed AVX add, multiply, divide and square root are
+// the same correctly rounded IEEE operations as SSE2's and the unit is built without FMA, so each
 // lane still gives the scalar law's bits: the grouping and the instruction set change no
 // result (tests/test_bond_lanes.cpp, BondLaw.AvxLanesMatchScalarBitForBit).
 // Why: the bond pass is a chain of dependent square roots and divisions; one 256-bit register
-// does four lanes of them per instruction where SSE2 needs two (docs/performance.md, "Stop 20").
+// does four lanes of them per instruction where SSE2 does two (docs/performance.md, "Stop 20").
 #include "kernel/law_bond_brittle.hpp"
 
 namespace rockdem::kernel {
@@ -35,7 +35,7 @@ inline constexpr int kAvxBondLanes = 8;
 /// True where the build has the AVX unit and this CPU executes AVX.
 bool avx_bond_lanes_available();
 
-/// bond_brittle_force on the kAvxBondLanes bonds bonds[0..3] (all intact), writing their
+/// bond_brittle_force on the kAvxBondLanes bonds bonds[0..7] (all intact), writing their
 /// force, torques, updated shear and failure into the view's arrays. Call only where
 /// avx_bond_lanes_available().
 void compute_bond_group_avx(const BondBrittleParams& params, const BondArraysView& view,

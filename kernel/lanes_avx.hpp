@@ -1,8 +1,9 @@
 #pragma once
 // Moving 3-vectors and scalars of eight items between memory and the AVX lane types by register
-// shuffles. The generic gather3/scatter3 (law_bond_brittle_lanes.hpp) go through a stack array
-// written one way and read the other, which the core cannot forward from store to load: it
-// stalls on every group. Only for units built with -mavx (kernel/double_avx.hpp).
+// shuffles. Going through a stack array written by scalar stores and read by vector loads (as
+// LaneVec3::gather does for the SSE2 lanes) stalls every group: the core cannot forward such
+// stores to the load (docs/performance.md, "Stop 20": 69-70 against 63-64 ns per particle-step).
+// Only for units built with -mavx (kernel/double_avx.hpp).
 #include "kernel/double_avx.hpp"
 #include "kernel/law_bond_brittle_lanes.hpp"
 
@@ -37,44 +38,28 @@ inline DoubleAvx load_scalars(const double* base, const long* index) {
   return DoubleAvx(_mm256_set_pd(base[index[3]], base[index[2]], base[index[1]], base[index[0]]));
 }
 
-inline void store_scalars(DoubleAvx v, double* base, const long* index) {
-  const __m128d lo = _mm256_castpd256_pd128(v.v), hi = _mm256_extractf128_pd(v.v, 1);
-  _mm_store_sd(base + index[0], lo);
-  _mm_storeh_pd(base + index[1], lo);
-  _mm_store_sd(base + index[2], hi);
-  _mm_storeh_pd(base + index[3], hi);
-}
-
-}  // namespace avx
-
-template <>
-inline LaneVec3<avx::DoubleAvx8> gather3<avx::DoubleAvx8>(const double* base, const long* index) {
+/// Lane l = the 3-vector at base + 3 index[l] (std::vector<Vec3> storage seen as doubles).
+inline LaneVec3<DoubleAvx8> gather3(const double* base, const long* index) {
   const double* p[8];
   for (int l = 0; l < 8; ++l) p[l] = base + 3 * index[l];
-  LaneVec3<avx::DoubleAvx8> v;
-  avx::load_transposed(p, v.x.lo, v.y.lo, v.z.lo);
-  avx::load_transposed(p + 4, v.x.hi, v.y.hi, v.z.hi);
+  LaneVec3<DoubleAvx8> v;
+  load_transposed(p, v.x.lo, v.y.lo, v.z.lo);
+  load_transposed(p + 4, v.x.hi, v.y.hi, v.z.hi);
   return v;
 }
 
-template <>
-inline void scatter3<avx::DoubleAvx8>(const LaneVec3<avx::DoubleAvx8>& v, double* base,
-                                      const long* index) {
+/// The 3-vector at base + 3 index[l] = lane l.
+inline void scatter3(const LaneVec3<DoubleAvx8>& v, double* base, const long* index) {
   double* p[8];
   for (int l = 0; l < 8; ++l) p[l] = base + 3 * index[l];
-  avx::store_transposed(v.x.lo, v.y.lo, v.z.lo, p);
-  avx::store_transposed(v.x.hi, v.y.hi, v.z.hi, p + 4);
+  store_transposed(v.x.lo, v.y.lo, v.z.lo, p);
+  store_transposed(v.x.hi, v.y.hi, v.z.hi, p + 4);
 }
 
-template <>
-inline avx::DoubleAvx8 gather1<avx::DoubleAvx8>(const double* base, const long* index) {
-  return {avx::load_scalars(base, index), avx::load_scalars(base, index + 4)};
+/// Lane l = base[index[l]].
+inline DoubleAvx8 gather1(const double* base, const long* index) {
+  return {load_scalars(base, index), load_scalars(base, index + 4)};
 }
 
-template <>
-inline void scatter1<avx::DoubleAvx8>(avx::DoubleAvx8 v, double* base, const long* index) {
-  avx::store_scalars(v.lo, base, index);
-  avx::store_scalars(v.hi, base, index + 4);
-}
-
+}  // namespace avx
 }  // namespace rockdem::kernel

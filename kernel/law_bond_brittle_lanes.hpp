@@ -32,42 +32,6 @@ struct LaneVec3 {
   }
 };
 
-/// Lane l = the 3-vector at base + 3 index[l] (std::vector<Vec3> storage seen as doubles).
-template <class D>
-LaneVec3<D> gather3(const double* base, const long* index) {
-  double c[3][D::kLanes];
-  for (int l = 0; l < D::kLanes; ++l)
-    for (int d = 0; d < 3; ++d) c[d][l] = base[3 * index[l] + d];
-  return {D::gather(c[0]), D::gather(c[1]), D::gather(c[2])};
-}
-
-/// The 3-vector at base + 3 index[l] = lane l.
-template <class D>
-void scatter3(const LaneVec3<D>& v, double* base, const long* index) {
-  double c[3][D::kLanes];
-  v.x.scatter(c[0]);
-  v.y.scatter(c[1]);
-  v.z.scatter(c[2]);
-  for (int l = 0; l < D::kLanes; ++l)
-    for (int d = 0; d < 3; ++d) base[3 * index[l] + d] = c[d][l];
-}
-
-/// Lane l = base[index[l]].
-template <class D>
-D gather1(const double* base, const long* index) {
-  double c[D::kLanes];
-  for (int l = 0; l < D::kLanes; ++l) c[l] = base[index[l]];
-  return D::gather(c);
-}
-
-/// base[index[l]] = lane l.
-template <class D>
-void scatter1(D v, double* base, const long* index) {
-  double c[D::kLanes];
-  v.scatter(c);
-  for (int l = 0; l < D::kLanes; ++l) base[index[l]] = c[l];
-}
-
 template <class D>
 LaneVec3<D> operator+(const LaneVec3<D>& a, const LaneVec3<D>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
