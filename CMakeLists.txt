@@ -171,8 +171,11 @@ add_executable(rockdem_tests
   tests/test_resume.cpp)
 target_link_libraries(rockdem_tests PRIVATE rockdem_fuzz_inputs GTest::gtest_main)
 target_compile_options(rockdem_tests PRIVATE ${ROCKDEM_WARNINGS})
+# Scratch folders live in the build tree, so two clones (or a release and a sanitized build)
+# testing at once on one machine do not delete each other's files.
 target_compile_definitions(rockdem_tests PRIVATE ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                 ROCKDEM_BINARY="$<TARGET_FILE:rockdem>")
+                                                 ROCKDEM_BINARY="$<TARGET_FILE:rockdem>"
+                                                 ROCKDEM_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
 add_dependencies(rockdem_tests rockdem)
 include(GoogleTest)
 # gtest_discover_tests passes only the first entry of a list-valued ENVIRONMENT on to the

@@ -48,7 +48,9 @@ export -f run_one overrides
 WIDTH_SET="${width_override[*]:-}"
 EXTRA_SET="${EXTRA:-}"
 export rockdem out root case_file WIDTH_SET EXTRA_SET
-for v in $variants; do for s in $(seq "$first" $((first + seeds - 1))); do echo "$v $s"; done; done |
+# Packing by packing, every variant of one packing before the next: an ensemble stopped early
+# still holds complete pairs for a paired comparison.
+for s in $(seq "$first" $((first + seeds - 1))); do for v in $variants; do echo "$v $s"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
 # The steady part's mean forces ("  mean: {cutting: C, normal: N, side: S}" under forces:) and
 # the wall time ("cost: {..., wall_seconds: W, ...}").
@@ -75,3 +77,14 @@ awk -F, 'NR > 1 { n[$1]++; c[$1] += $3; cc[$1] += $3 * $3; m[$1] += $4; mm[$1] +
     sn = sqrt((mm[v] / n[v] - mn * mn) * n[v] / (n[v] - 1) / n[v]);
     printf "%-10s n=%d cutting %.0f +- %.0f N (s.e.), normal %.0f +- %.0f N\n", v, n[v], mc, sc, mn, sn } }' \
   "$out/ensemble.csv"
+# Paired against the first variant: each packing's relative difference of the mean cutting force,
+# then their mean and standard error (the packings' own scatter cancels in part).
+first_variant=${variants%% *}
+awk -F, -v base="$first_variant" 'NR > 1 { c[$1, $2] = $3; seen[$1] = 1; seeds[$2] = 1 }
+  END { for (v in seen) { if (v == base) continue; n = 0; s = 0; ss = 0
+      for (k in seeds) if (((base, k) in c) && ((v, k) in c) && c[base, k] != 0) {
+        d = c[v, k] / c[base, k] - 1; n++; s += d; ss += d * d }
+      if (n < 2) continue
+      md = s / n; se = sqrt((ss / n - md * md) * n / (n - 1) / n)
+      printf "%-10s against %s, paired over %d packings: cutting %+.1f +- %.1f %% (s.e.)\n",
+        v, base, n, 100 * md, 100 * se } }' "$out/ensemble.csv"

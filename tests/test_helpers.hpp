@@ -20,9 +20,10 @@ inline calibrate::LabConfig lab_config(const std::string& yaml, calibrate::LabTe
   return calibrate::read_lab_config(io::ConfigNode(YAML::Load(yaml), "<test>", ""), test);
 }
 
-/// A fresh folder under the build tree's temporary space.
+/// A fresh, empty folder NAME under the build tree's test-scratch folder. Names are unique per
+/// test, so tests running side by side never share one.
 inline std::filesystem::path scratch(const std::string& name) {
-  auto p = std::filesystem::temp_directory_path() / ("rockdem-test-" + name);
+  auto p = std::filesystem::path(ROCKDEM_TEST_SCRATCH) / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
