@@ -120,12 +120,17 @@ pick_header="label,seed,cutting_N,normal_N,side_N,evans_N,goktan_N,spheres,wall_
 
 pick_study() {  # study label-values (depth|attack|radius): runs, collects, summarizes, plots
   local study=$1 csv="$out/cutting_${1}150.csv" summary="$out/${1}_summary.csv"; shift
+  # The fixed value comes from the study's name (resolution_d4: 4 mm deep, depth_r1.6: r = 1.6
+  # mm), not from the caller's loop variable.
+  local depth=8 radius=2
+  [[ $study == resolution_d* ]] && depth=${study#resolution_d}
+  [[ $study == depth_r* ]] && radius=${study#depth_r}
   echo "${pick_header/label/$study}" > "$csv"
   for v in "$@"; do
     case $study in
       depth) run_pick "$v" 50 2; pick_rows "$v" "$(pick_folder "$v" 50 2)" ;;
       attack) run_pick 8 "$v" 2; pick_rows "$v" "$(pick_folder 8 "$v" 2)" ;;
-      resolution*) run_pick "$res_depth" 50 "$v"; pick_rows "$v" "$(pick_folder "$res_depth" 50 "$v")" ;;
+      resolution*) run_pick "$depth" 50 "$v"; pick_rows "$v" "$(pick_folder "$depth" 50 "$v")" ;;
       depth_r*) run_pick "$v" 50 "$radius"; pick_rows "$v" "$(pick_folder "$v" 50 "$radius")" ;;
     esac >> "$csv"
   done
