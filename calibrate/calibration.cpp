@@ -474,9 +474,11 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with "
         "stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like "
         "and partly slit interfaces, bonds left out, rigid clumps of overlapping spheres, "
-        "scattered bond strengths, tensile softening: 3.1-5.4). What the literature uses to "
-        "reach ~10 is grain interlocking, which rigid dimers did not give here, or full flat "
-        "joints with gapped elements (Potyondy 2012), not implemented in this version";
+        "scattered bond strengths, tensile softening, stress-based and pressure-strengthened "
+        "bond failure, pre-cut cracks, a wide size distribution: 3.1-5.4). What the literature "
+        "uses to reach ~10 is grain interlocking, which rigid grains of 3-20 spheres gave only "
+        "up to 5.6 here (the cylinder still fails by tensile breaks, between grains), or full "
+        "flat joints with gapped elements (Potyondy 2012), not implemented in this version";
   describe_strength_ratio_family();
 }
 
