@@ -13,7 +13,8 @@
 #   FIRST_SEED (default 1): the packings are FIRST_SEED .. FIRST_SEED + SEEDS - 1, so that an
 #   ensemble can be extended into the same folder; the CSV and the means cover every cut there.
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut: forces, wall time, how far the damage
-# reached and how close it came to the held layers) and prints means and standard errors.
+# reached and how close it came to the held layers) and prints means and standard errors, and
+# each variant paired against the first (per-packing ratio of the cutting force).
 set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/ensemble}
