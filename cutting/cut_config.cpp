@@ -66,7 +66,7 @@ RockConfig read_rock(const ConfigNode& root) {
 }
 
 BlockConfig read_block(const ConfigNode& b, double radius) {
-  b.allow_keys({"length", "width", "height", "seed", "fixed_layer", "hold_sides"});
+  b.allow_keys({"length", "width", "height", "seed", "fixed_layer", "hold_sides", "bottom_layer"});
   BlockConfig c;
   c.length = b.quantity("length", dim::kLength, Range::positive());
   c.width = b.quantity("width", dim::kLength, Range::positive());
@@ -80,6 +80,8 @@ BlockConfig read_block(const ConfigNode& b, double radius) {
   c.seed = static_cast<std::uint64_t>(b.integer("seed", 0, 1L << 40, 1));
   c.fixed_layer = b.number("fixed_layer", Range::closed(0.5, 10.0), 2.0);
   c.hold_sides = b.flag("hold_sides", true);
+  if (b.has("bottom_layer"))
+    c.bottom_layer = b.quantity("bottom_layer", dim::kLength, Range::positive());
   return c;
 }
 
@@ -200,11 +202,14 @@ void check_clearance(const ConfigNode& root, const CutConfig& c) {
                             " m at the surface) needs two depths of cut of free rock to each "
                             "side before the held layer (" +
                             std::to_string(layer) + " m)");
-  const double needed_height = 3.0 * d + layer;
+  const double bottom = c.block.bottom_layer > 0.0 ? c.block.bottom_layer : layer;
+  const double needed_height = 3.0 * d + bottom;
   if (c.block.height < needed_height)
-    block.fail("height", "must be at least " + std::to_string(needed_height) +
-                             " m: two depths of cut of free rock below the cut, then the held "
-                             "layer");
+    block.fail(c.block.bottom_layer > 0.0 ? "bottom_layer" : "height",
+               "needs a block height of at least " + std::to_string(needed_height) +
+                   " m: two depths of cut of free rock below the cut, then the held bottom "
+                   "layer (" +
+                   std::to_string(bottom) + " m)");
 }
 
 }  // namespace

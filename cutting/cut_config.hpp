@@ -38,6 +38,10 @@ struct BlockConfig {
                              ///< particle diameters [-]
   bool hold_sides = true;    ///< false: only the bottom and the far end are held (to show
                              ///< the choice's effect)
+  /// Held bottom layer's thickness [m]; 0: fixed_layer diameters like the other layers. A
+  /// thicker one puts the held bottom higher in the same packing, so that two bottoms can be
+  /// compared on identical rock above them (docs/cutting.md, "Stop 24").
+  double bottom_layer = 0;
 };
 
 struct ToolConfig {

@@ -362,7 +362,8 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   for (const auto& b : sim.breaks())
     (b.type == kernel::BondFailure::kTensile ? r.tensile : r.shear)++;
   r.chips = find_chips(sim, held, r.solid_fraction);
-  r.damage = measure_damage_zone(sim.breaks(), c.motion.tracks, c.block, scene.held_layer);
+  r.damage = measure_damage_zone(sim.breaks(), c.motion.tracks, c.block, scene.held_layer,
+                                 scene.bottom_layer);
   r.mean_awake_fraction = st.awake_samples ? st.awake_sum / st.awake_samples : 1.0;
   r.pass_seconds = sim.pass_seconds();
   r.loop_seconds = seconds_since(run_start);

@@ -74,11 +74,12 @@ CutScene make_cut_scene(const CutConfig& c) {
   particles.reserve(packing.size());
   scene.held_layer = c.block.fixed_layer * 2.0 * scene.mean_radius;
   const double layer = scene.held_layer;
+  scene.bottom_layer = c.block.bottom_layer > 0.0 ? c.block.bottom_layer : layer;
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const Vec3& x = packing.position[i];
     const double r = packing.radius[i];
     particles.add(x, r, c.rock.material.density);
-    const bool bottom = x.z() - r < layer;
+    const bool bottom = x.z() - r < scene.bottom_layer;
     const bool sides = c.block.hold_sides && std::abs(x.y()) + r > 0.5 * c.block.width - layer;
     const bool far_end = x.x() + r > 0.5 * c.block.length - layer;
     particles.fixed.back() = bottom || sides || far_end;

@@ -20,7 +20,8 @@ struct CutScene {
   std::unique_ptr<kernel::Simulation> simulation;
   int tool = 0;
   double mean_radius = 0;
-  double held_layer = 0;      ///< thickness of the held bottom, side and far-end layers [m]
+  double held_layer = 0;      ///< thickness of the held side and far-end layers [m]
+  double bottom_layer = 0;    ///< thickness of the held bottom layer [m]
   double solid_fraction = 0;  ///< of the block packing [-]
   int fixed = 0;              ///< held spheres
   double travel = 0;          ///< tip travel per pass [m]

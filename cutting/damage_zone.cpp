@@ -17,7 +17,7 @@ double percentile95(std::vector<double> v) {
 
 DamageZone measure_damage_zone(const std::vector<kernel::BondBreak>& breaks,
                                const std::vector<double>& tracks, const BlockConfig& block,
-                               double layer) {
+                               double side_layer, double bottom_layer) {
   DamageZone d;
   d.breaks = static_cast<int>(breaks.size());
   if (breaks.empty() || tracks.empty()) return d;
@@ -38,9 +38,9 @@ DamageZone measure_damage_zone(const std::vector<kernel::BondBreak>& breaks,
   d.lateral_max = *std::max_element(lateral.begin(), lateral.end());
   d.depth_p95 = percentile95(depth);
   d.depth_max = *std::max_element(depth.begin(), depth.end());
-  const double side_layer = block.hold_sides ? layer : 0.0;
-  d.side_clearance = 0.5 * block.width - side_layer - outermost;
-  d.bottom_clearance = lowest - layer;
+  const double held_side = block.hold_sides ? side_layer : 0.0;
+  d.side_clearance = 0.5 * block.width - held_side - outermost;
+  d.bottom_clearance = lowest - bottom_layer;
   return d;
 }
 

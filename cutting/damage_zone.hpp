@@ -20,10 +20,11 @@ struct DamageZone {
   double bottom_clearance = 0;  ///< from the deepest break to the held bottom layer [m]
 };
 
-/// `layer`: the held layers' thickness [m]; `tracks`: y of each pass [m]. Block frame as in
-/// the cut scene: y across (faces at ±width/2), z up (held bottom layer from 0, top at height).
+/// `side_layer`, `bottom_layer`: the held layers' thicknesses [m]; `tracks`: y of each pass
+/// [m]. Block frame as in the cut scene: y across (faces at ±width/2), z up (held bottom layer
+/// from 0, top at height).
 DamageZone measure_damage_zone(const std::vector<kernel::BondBreak>& breaks,
                                const std::vector<double>& tracks, const BlockConfig& block,
-                               double layer);
+                               double side_layer, double bottom_layer);
 
 }  // namespace rockdem::cutting

@@ -5,7 +5,9 @@
 # show a few-per-cent effect.
 # usage: scripts/cutting-ensemble.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [SEEDS] [JOBS]
 #   variants (VARIANTS, space-separated names): default (sleeping on, sides held),
-#   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free).
+#   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free),
+#   nosleep_bottom (no sleeping, held bottom layer BOTTOM_LAYER thick, e.g. 28mm: the same
+#   packing with its held bottom higher).
 #   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
 #   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
 #   cut) replaces the linear cut.
@@ -34,6 +36,7 @@ overrides() {
     nosleep) echo "--set sleep.enabled=false" ;;
     free) echo "--set sleep.enabled=false --set block.hold_sides=false" ;;
     free_sleep) echo "--set block.hold_sides=false" ;;
+    nosleep_bottom) echo "--set sleep.enabled=false --set block.bottom_layer=${BOTTOM_LAYER:?nosleep_bottom needs BOTTOM_LAYER}" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac
 }
@@ -48,7 +51,7 @@ run_one() {  # variant seed
 export -f run_one overrides
 WIDTH_SET="${width_override[*]:-}"
 EXTRA_SET="${EXTRA:-}"
-export rockdem out root case_file WIDTH_SET EXTRA_SET
+export rockdem out root case_file WIDTH_SET EXTRA_SET BOTTOM_LAYER
 # Packing by packing, every variant of one packing before the next: an ensemble stopped early
 # still holds complete pairs for a paired comparison.
 for s in $(seq "$first" $((first + seeds - 1))); do for v in $variants; do echo "$v $s"; done; done |

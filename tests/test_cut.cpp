@@ -92,6 +92,12 @@ TEST(CutConfig, BadInputNamesFileKeyAndRange) {
   EXPECT_NE(cut_error(kBase, "motion.passes", "3").find("motion.spacing"), std::string::npos);
   EXPECT_NE(cut_error(kBase, "block.height", "5 mm").find("at least 10 particle radii"),
             std::string::npos);
+  EXPECT_NE(cut_error(kBase, "block.bottom_layer", "-1 mm").find("block.bottom_layer"),
+            std::string::npos);
+  // 8 mm deep: 24 mm of free rock below the surface, so a 20 mm bottom layer leaves too little.
+  const std::string thick = cut_error(kBase, "block.bottom_layer", "20 mm");
+  EXPECT_NE(thick.find("block.bottom_layer"), std::string::npos) << thick;
+  EXPECT_NE(thick.find("at least 0.044"), std::string::npos) << thick;
   const std::string no_tool = "rock: {params: x.yaml}\nblock: {}\nmotion: {}\n";
   EXPECT_NE(cut_error(no_tool, "", "").find("tool"), std::string::npos);
   EXPECT_NE(cut_error(kBase, "rock.params", "missing.yaml").find("exactly one of"),
@@ -99,6 +105,33 @@ TEST(CutConfig, BadInputNamesFileKeyAndRange) {
   std::string stl = kBase;
   stl.replace(stl.find("tool: {type: pick}"), 18, "tool: {type: stl, file: nowhere.stl}");
   EXPECT_NE(cut_error(stl, "", "").find("not found"), std::string::npos);
+}
+
+TEST(CutScene, ThickerHeldBottomHoldsEverySphereBelowItOnTheSamePacking) {
+  // block.bottom_layer moves the held bottom up without changing the packing, so that two
+  // bottoms can be compared on identical rock above them.
+  auto scene = [](const std::string& bottom_layer) {
+    io::ConfigNode root(YAML::Load(kBase), "case.yaml", "");
+    if (!bottom_layer.empty()) root.set("block.bottom_layer", bottom_layer);
+    return cutting::make_cut_scene(cutting::read_cut_config(root));
+  };
+  const auto usual = scene("");
+  const auto thick = scene("14 mm");
+  EXPECT_DOUBLE_EQ(usual.bottom_layer, usual.held_layer);
+  EXPECT_DOUBLE_EQ(thick.bottom_layer, 14e-3);
+  EXPECT_DOUBLE_EQ(thick.held_layer, usual.held_layer);
+  const auto& a = usual.simulation->particles();
+  const auto& b = thick.simulation->particles();
+  ASSERT_EQ(a.size(), b.size());
+  int newly_held = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]);
+    const bool below = b.position[i].z() - b.radius[i] < 14e-3;
+    EXPECT_EQ(b.fixed[i], a.fixed[i] || below) << "sphere " << i;
+    newly_held += b.fixed[i] && !a.fixed[i];
+  }
+  EXPECT_GT(newly_held, 100);
+  EXPECT_EQ(thick.fixed, usual.fixed + newly_held);
 }
 
 TEST(Chips, ClustersCutOffFromTheHeldBlockAreChipsAndLoneSpheresDebris) {
@@ -137,7 +170,7 @@ TEST(DamageZone, SpreadAndClearanceOfHandPlacedBreaks) {
   block.width = 150e-3;
   block.height = 40e-3;
   const std::vector<double> tracks{0.0, 30e-3};
-  const auto d = cutting::measure_damage_zone(breaks, tracks, block, 8e-3);
+  const auto d = cutting::measure_damage_zone(breaks, tracks, block, 8e-3, 8e-3);
   EXPECT_EQ(d.breaks, 20);
   EXPECT_NEAR(d.lateral_p95, 19e-3, 1e-15);  // the 19th of 20 by nearest rank
   EXPECT_NEAR(d.lateral_max, 20e-3, 1e-15);
@@ -146,9 +179,12 @@ TEST(DamageZone, SpreadAndClearanceOfHandPlacedBreaks) {
   EXPECT_NEAR(d.side_clearance, 75e-3 - 8e-3 - 49e-3, 1e-15);  // outermost: y = 49 mm
   EXPECT_NEAR(d.bottom_clearance, 20e-3 - 8e-3, 1e-15);
   block.hold_sides = false;  // then measured to the free face
-  EXPECT_NEAR(cutting::measure_damage_zone(breaks, tracks, block, 8e-3).side_clearance,
+  EXPECT_NEAR(cutting::measure_damage_zone(breaks, tracks, block, 8e-3, 8e-3).side_clearance,
               75e-3 - 49e-3, 1e-15);
-  const auto none = cutting::measure_damage_zone({}, tracks, block, 8e-3);
+  // A thicker held bottom (block.bottom_layer) is measured from its own top.
+  EXPECT_NEAR(cutting::measure_damage_zone(breaks, tracks, block, 8e-3, 15e-3).bottom_clearance,
+              20e-3 - 15e-3, 1e-15);
+  const auto none = cutting::measure_damage_zone({}, tracks, block, 8e-3, 8e-3);
   EXPECT_EQ(none.breaks, 0);
   EXPECT_EQ(none.lateral_max, 0.0);
 }
