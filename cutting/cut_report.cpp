@@ -255,10 +255,11 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << "balance_error" << YAML::Value << e.balance_error() << YAML::EndMap << YAML::Comment("J");
   y << YAML::Key << "block" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "particles" << YAML::Value << r.particles << YAML::Key << "bonds" << YAML::Value << r.bonds
-    << YAML::Key << "held" << YAML::Value << r.fixed << YAML::Key << "mean_radius" << YAML::Value
-    << r.mean_radius << YAML::Key << "solid_fraction" << YAML::Value << r.solid_fraction
-    << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.block.length
-    << c.block.width << c.block.height << YAML::EndSeq << YAML::EndMap;
+    << YAML::Key << "held" << YAML::Value << r.fixed << YAML::Key << "held_layer" << YAML::Value
+    << r.held_layer << YAML::Key << "bottom_layer" << YAML::Value << r.bottom_layer << YAML::Key
+    << "mean_radius" << YAML::Value << r.mean_radius << YAML::Key << "solid_fraction" << YAML::Value
+    << r.solid_fraction << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << c.block.length << c.block.width << c.block.height << YAML::EndSeq << YAML::EndMap;
   const auto& m = c.rock.material;
   y << YAML::Key << "material" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "k_n"
     << YAML::Value << m.k_n << YAML::Key << "k_T" << YAML::Value << m.k_T << YAML::Key << "R_n"

@@ -242,6 +242,8 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   r.tool_facets = static_cast<int>(sim.tool(scene.tool).mesh.facet_count());
   r.mean_radius = scene.mean_radius;
   r.solid_fraction = scene.solid_fraction;
+  r.held_layer = scene.held_layer;
+  r.bottom_layer = scene.bottom_layer;
   const std::vector<unsigned char> held = sim.particles().fixed;
   const std::vector<Vec3> initial = sim.particles().position;
   r.restarted = !files.restart.empty();

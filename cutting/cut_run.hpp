@@ -49,6 +49,7 @@ struct CutResult {
   kernel::EnergyBudget energy;
   int particles = 0, bonds = 0, fixed = 0, tool_facets = 0;
   double mean_radius = 0, solid_fraction = 0;
+  double held_layer = 0, bottom_layer = 0;  ///< held side/far-end and bottom layers [m]
   int tensile = 0, shear = 0, escaped = 0;
   int swept = 0;  ///< chip and debris spheres swept away between passes
   long steps = 0;
