@@ -202,7 +202,7 @@ void check_clearance(const ConfigNode& root, const CutConfig& c) {
                             " m at the surface) needs two depths of cut of free rock to each "
                             "side before the held layer (" +
                             std::to_string(layer) + " m)");
-  const double bottom = c.block.bottom_layer > 0.0 ? c.block.bottom_layer : layer;
+  const double bottom = c.block.bottom_thickness(layer);
   const double needed_height = 3.0 * d + bottom;
   if (c.block.height < needed_height)
     block.fail(c.block.bottom_layer > 0.0 ? "bottom_layer" : "height",

@@ -42,6 +42,8 @@ struct BlockConfig {
   /// thicker one puts the held bottom higher in the same packing, so that two bottoms can be
   /// compared on identical rock above them (docs/cutting.md, "Stop 24").
   double bottom_layer = 0;
+  /// The held bottom's thickness given the other layers' thickness `layer` [m].
+  double bottom_thickness(double layer) const { return bottom_layer > 0.0 ? bottom_layer : layer; }
 };
 
 struct ToolConfig {

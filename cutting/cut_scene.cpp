@@ -74,7 +74,7 @@ CutScene make_cut_scene(const CutConfig& c) {
   particles.reserve(packing.size());
   scene.held_layer = c.block.fixed_layer * 2.0 * scene.mean_radius;
   const double layer = scene.held_layer;
-  scene.bottom_layer = c.block.bottom_layer > 0.0 ? c.block.bottom_layer : layer;
+  scene.bottom_layer = c.block.bottom_thickness(layer);
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const Vec3& x = packing.position[i];
     const double r = packing.radius[i];
