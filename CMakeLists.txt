@@ -147,6 +147,7 @@ add_executable(rockdem_tests
   tests/test_units.cpp
   tests/test_config_errors.cpp
   tests/test_two_particle.cpp
+  tests/test_slit.cpp
   tests/test_bond_lanes.cpp
   tests/test_time_step.cpp
   tests/test_lattice.cpp

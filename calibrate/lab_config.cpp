@@ -33,7 +33,8 @@ namespace {
 
 SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   s.allow_keys({"packing", "file", "shape", "diameter", "height", "width", "thickness", "radius",
-                "radius_ratio", "seed", "bond_gap", "solid_fraction", "flat_angle", "order"});
+                "radius_ratio", "seed", "bond_gap", "slit_fraction", "solid_fraction", "flat_angle",
+                "order"});
   SpecimenConfig c;
   const std::string packing = s.text("packing", {"random", "simple_cubic", "file"}, "random");
   c.packing = packing == "random" ? PackingKind::kRandom
@@ -83,6 +84,7 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
   c.radius_ratio = s.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
   c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
   c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
+  c.slit_fraction = s.number("slit_fraction", Range{0.0, 1.0, false, true}, 0.0);
   c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
   const std::string order = s.text("order", {"spatial", "morton", "shuffled"}, "spatial");
   c.order = order == "morton"     ? ParticleOrder::kMorton

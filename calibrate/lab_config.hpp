@@ -37,7 +37,10 @@ struct SpecimenConfig {
   double radius = 0;          ///< mean particle radius [m]
   double radius_ratio = 1.5;  ///< r_max / r_min [-]
   std::uint64_t seed = 1;
-  double bond_gap = 0.1;         ///< bond pairs whose gap <= bond_gap x mean pair radius [-]
+  double bond_gap = 0.1;  ///< bond pairs whose gap <= bond_gap x mean pair radius [-]
+  /// Fraction of those pairs left unbonded as slit interfaces (kernel::Simulation::slit_bonds;
+  /// docs/calibration.md "Slit interfaces"), drawn from the seed; 0, every pair bonded [-].
+  double slit_fraction = 0.0;
   double solid_fraction = 0.61;  ///< target 1 - porosity of random packings [-]
   /// Memory order of the spheres (`specimen.order`): `spatial` (default) sorts them by cells
   /// in slabs (z, then y, then x) so that neighbours sit close in memory; `morton` along a

@@ -177,6 +177,7 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
   y << YAML::Key << "peak_strain" << YAML::Value << r.peak_strain;
   y << YAML::Key << "particles" << YAML::Value << r.particles;
   y << YAML::Key << "bonds" << YAML::Value << r.bonds;
+  if (r.slit_bonds > 0) y << YAML::Key << "slit_bonds" << YAML::Value << r.slit_bonds;
   y << YAML::Key << "coordination_number" << YAML::Value << r.coordination;
   y << YAML::Key << "broken_bonds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "tensile" << YAML::Value << r.curve.back().tensile_breaks << YAML::Key << "shear"

@@ -36,6 +36,7 @@ struct LabResult {
   std::size_t fit_first = 0, fit_last = 0;  ///< samples used for E and nu
 
   int particles = 0, bonds = 0;
+  int slit_bonds = 0;          ///< of `bonds`, left unbonded as slit interfaces [-]
   double coordination = 0;     ///< bonds per particle x 2 [-]
   double residual_stress = 0;  ///< mean stress of the packing's overlaps if unbonded [Pa]
   long steps = 0;

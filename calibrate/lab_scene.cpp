@@ -48,6 +48,9 @@ LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result) {
   scene.simulation = std::make_unique<kernel::Simulation>(std::move(particles), options);
   auto& sim = *scene.simulation;
   sim.bond_neighbours(c.specimen.bond_gap);
+  const int slit = c.specimen.slit_fraction > 0.0
+                       ? sim.slit_bonds(c.specimen.slit_fraction, c.specimen.seed)
+                       : 0;
 
   scene.length = size[axis];
   for (int side = 0; side < 2; ++side) {
@@ -67,6 +70,7 @@ LabScene make_lab_scene(const LabConfig& c, int axis, LabResult* result) {
   result->packing = scene.specimen.report;
   result->particles = static_cast<int>(packing.size());
   result->bonds = sim.bond_count();
+  result->slit_bonds = slit;
   result->coordination = sim.coordination_number();
   result->residual_stress =
       residual_stress(packing, c.material.k_n, scene.specimen.container.volume());

@@ -70,6 +70,39 @@ void Simulation::add_bond(int i, int j) {
   needs_rebuild_ = true;
 }
 
+namespace {
+
+// splitmix64 of the seed and the pair: portable, and independent of the bond order.
+double pair_uniform(std::uint64_t seed, int i, int j) {
+  std::uint64_t z = seed ^ (static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
+  for (int round = 0; round < 2; ++round) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+  }
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+int Simulation::slit_bonds(double fraction, std::uint64_t seed) {
+  if (!(fraction >= 0.0 && fraction <= 1.0))
+    throw std::invalid_argument("slit_bonds: the fraction must be in [0, 1]");
+  int slit = 0;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (!bond_intact_[b] || pair_uniform(seed, bonds_.i[b], bonds_.j[b]) >= fraction) continue;
+    bond_intact_[b] = 0;
+    --intact_bonds_;
+    contacts_.push(bonds_.i[b], bonds_.j[b], Vec3::Zero(), bond_rest_[b]);
+    ++slit;
+  }
+  contacts_.resize_outputs();
+  contact_gather_dirty_ = true;
+  needs_rebuild_ = true;
+  return slit;
+}
+
 int Simulation::bond_neighbours(double gap_ratio) {
   const auto& p = particles_;
   double r_max = 0.0;
@@ -247,6 +280,27 @@ void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
   }
 }
 
+std::vector<std::pair<int, int>> Simulation::contact_candidates() const {
+  const auto& p = particles_;
+  const double skin = options_.skin;
+  auto pairs = close_pairs(p.position, p.radius, skin);
+  // A broken bond made across a gap wider than the skin pushes back from its rest length,
+  // beyond the radius sum the grid searches: list it while it is within a skin of that reach,
+  // or it would stop bearing compression at the next build.
+  const std::size_t found = pairs.size();
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (bond_intact_[b]) continue;
+    const int i = bonds_.i[b], j = bonds_.j[b];
+    const double searched = p.radius[i] + p.radius[j] + skin;
+    if (bond_rest_[b] <= searched) continue;
+    const double reach = bond_rest_[b] + skin;
+    const double d2 = (p.position[j] - p.position[i]).squaredNorm();
+    if (d2 >= searched * searched && d2 < reach * reach) pairs.emplace_back(i, j);
+  }
+  if (pairs.size() != found) std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 void Simulation::rebuild() {
   const auto& p = particles_;
   const double skin = options_.skin;
@@ -259,7 +313,7 @@ void Simulation::rebuild() {
   PairArrays next;
   std::size_t old = 0;
   const bool removals = !removed_.empty();
-  for (auto [i, j] : close_pairs(p.position, p.radius, skin)) {
+  for (auto [i, j] : contact_candidates()) {
     if (removals && (removed_[i] || removed_[j])) continue;
     bool bonded = false;
     double reach = p.radius[i] + p.radius[j];

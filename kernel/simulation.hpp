@@ -5,8 +5,10 @@
 //
 // Forces are computed per interaction into per-interaction arrays and then gathered per
 // particle in a fixed order, so results are bit-identical for any thread count.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/bond_lanes_avx.hpp"
@@ -96,6 +98,14 @@ class Simulation {
   int bond_neighbours(double gap_ratio);
   /// Bonds i and j at their current distance (the bond is stress-free as created).
   void add_bond(int i, int j);
+  /// Leaves a seeded random `fraction` of the intact bonds unbonded, as slit interfaces
+  /// (Potyondy 2012's slit flat joints): a slit pair bears compression from its installed
+  /// length (the bond's rest length, even across a gap), slides with Coulomb friction and
+  /// carries rolling resistance, but takes no tension and has no cohesion, as a bond broken
+  /// at rest would. No break is recorded. Whether a pair is slit depends only on the seed and
+  /// the pair, so the same packing and seed give the same slits. Call before the first step;
+  /// returns the number of bonds slit.
+  int slit_bonds(double fraction, std::uint64_t seed);
   /// Adds a wall and returns its index. Walls never bond.
   int add_wall(const Wall& wall);
   /// Adds a rigid tool and returns its index; its contact stiffness enters the critical time
@@ -180,6 +190,9 @@ class Simulation {
 
  private:
   void rebuild();
+  /// Pairs that may touch before the next build, sorted: those within a skin of their radius
+  /// sum, and broken bonds within a skin of their rest length.
+  std::vector<std::pair<int, int>> contact_candidates() const;
   void update_time_step();
   void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries);
   void compute_bond_forces();
