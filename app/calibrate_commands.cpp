@@ -32,6 +32,9 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.radius = t.radius > 0 ? t.radius : kDefaultDiameter / (2.0 * s.resolution);
   s.radius_ratio = t.radius_ratio;
   s.density = t.density;
+  s.bond_gap = t.bond_gap;
+  s.slit_fraction = t.slit_fraction;
+  s.rolling_friction = t.rolling_friction;
   o.fit_seeds = t.seeds;
   o.verify_seeds = t.verification_seeds;
   return o;

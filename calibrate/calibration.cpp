@@ -467,18 +467,11 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
                     "; a wider packing radius ratio or a different friction changes that range";
   else
     o_.suggestion =
-        "bonded spheres fail in local tension under compression (every bond broken before "
-        "the UCS peak breaks in tension), which caps sigma_c/sigma_t near 4-5 in this model; "
-        "none of its opt-in options lifts that cap (docs/calibration.md: "
-        "material.rolling_friction, material.bond_shear_friction and a wider specimen.bond_gap, "
-        "up to coordination 11, all stay below 4.6), nor did kernel experiments (grains with "
-        "stronger or unbreakable inner bonds, contacts stiffer in compression, flat-joint-like "
-        "and partly slit interfaces, bonds left out, rigid clumps of overlapping spheres, "
-        "scattered bond strengths, tensile softening, stress-based and pressure-strengthened "
-        "bond failure, pre-cut cracks, a wide size distribution: 3.1-5.4). What the literature "
-        "uses to reach ~10 is grain interlocking, which rigid grains of 3-20 spheres gave only "
-        "up to 5.6 here (the cylinder still fails by tensile breaks, between grains), or full "
-        "flat joints with gapped elements (Potyondy 2012), not implemented in this version";
+        "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t "
+        "near 4-5 when every pair within the bonding gap is bonded; slit interfaces reach "
+        "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
+        "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
+        "data/targets/sandstone_slit.yaml does";
   describe_strength_ratio_family();
 }
 

@@ -22,6 +22,7 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   material["R_n"] = elastic ? m.k_n * s.radius * 1e3 : m.R_n;
   material["R_T"] = elastic ? m.k_n * s.radius * 1e3 : m.R_T;
   material["friction"] = m.friction;
+  material["rolling_friction"] = s.rolling_friction;
   material["density"] = s.density;
   auto specimen = n["specimen"];
   specimen["packing"] = "random";
@@ -32,6 +33,7 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   specimen["radius_ratio"] = s.radius_ratio;
   specimen["seed"] = seed;
   specimen["bond_gap"] = s.bond_gap;
+  specimen["slit_fraction"] = s.slit_fraction;
   auto loading = n["loading"];
   const double length = ucs ? s.ucs_height() : s.diameter();
   loading["strain_rate"] = s.strain_rate(m.k_n, m.R_n, length, rate_for(s, kind));

@@ -11,12 +11,16 @@
 namespace rockdem::calibrate {
 
 struct CalibrationSetup {
-  double radius = 0;           ///< mean particle radius [m]
-  double resolution = 14;      ///< particles across the specimen diameter, D / (2 r) [-]
-  double radius_ratio = 1.5;   ///< r_max / r_min [-]
-  double density = 0;          ///< [kg/m^3]
-  double bond_gap = 0.1;       ///< bonding gap tolerance, x mean pair radius [-]
-  double local_damping = 0.7;  ///< Cundall local damping [-]
+  double radius = 0;          ///< mean particle radius [m]
+  double resolution = 14;     ///< particles across the specimen diameter, D / (2 r) [-]
+  double radius_ratio = 1.5;  ///< r_max / r_min [-]
+  double density = 0;         ///< [kg/m^3]
+  double bond_gap = 0.1;      ///< bonding gap tolerance, x mean pair radius [-]
+  /// Fraction of the bonded pairs installed as slit interfaces [-] (docs/calibration.md,
+  /// "Slit interfaces"); 0: every pair bonded, the seed paper's model.
+  double slit_fraction = 0.0;
+  double rolling_friction = 0.0;  ///< rolling resistance coefficient of broken/slit pairs [-]
+  double local_damping = 0.7;     ///< Cundall local damping [-]
   double time_step_safety = 0.9;
   /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:
   /// the platen speed against the sound speed of the lattice, per bond breaking stretch.

@@ -78,6 +78,8 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "R_n" << YAML::Value << with_unit(c.micro.R_n, "N");
   y << YAML::Key << "R_T" << YAML::Value << with_unit(c.micro.R_T, "N");
   y << YAML::Key << "friction" << YAML::Value << c.micro.friction;
+  if (s.rolling_friction > 0.0)
+    y << YAML::Key << "rolling_friction" << YAML::Value << s.rolling_friction;
   y << YAML::Key << "density" << YAML::Value << with_unit(s.density, "kg/m^3");
   y << YAML::EndMap << YAML::Comment("usable as the material: of a ucs, brazilian or cut config");
   y << YAML::Key << "specimen" << YAML::Value << YAML::BeginMap;
@@ -88,6 +90,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   y << YAML::Key << "resolution" << YAML::Value << s.resolution
     << YAML::Comment("particles across the specimen diameter, D/(2r)");
   y << YAML::Key << "bond_gap" << YAML::Value << s.bond_gap;
+  if (s.slit_fraction > 0.0)
+    y << YAML::Key << "slit_fraction" << YAML::Value << s.slit_fraction
+      << YAML::Comment("bonded pairs installed as slit interfaces");
   y << YAML::Key << "ucs" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "shape"
     << YAML::Value << "cylinder" << YAML::Key << "diameter" << YAML::Value
     << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
@@ -198,7 +203,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
   const io::ConfigNode m = root.section("material");
   if (!root.has("material")) root.fail("material", "is missing");
   // A calibration fits only these: a file carrying other material options was not made by it.
-  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density"});
+  m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "rolling_friction", "density"});
   f.micro.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
   f.micro.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
   f.micro.R_n = m.quantity("R_n", dim::kForce, Range::positive());
@@ -208,11 +213,14 @@ ParamsFile read_params(const io::ConfigNode& root) {
   s.density = m.quantity("density", dim::kDensity, Range::positive());
   if (!root.has("specimen")) root.fail("specimen", "is missing");
   const io::ConfigNode sp = root.section("specimen");
-  sp.allow_keys({"radius", "radius_ratio", "resolution", "bond_gap", "ucs", "brazilian"});
+  sp.allow_keys(
+      {"radius", "radius_ratio", "resolution", "bond_gap", "slit_fraction", "ucs", "brazilian"});
   s.radius = sp.quantity("radius", dim::kLength, Range::positive());
   s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
   s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
   s.bond_gap = sp.number("bond_gap", Range::closed(0.0, 1.0));
+  s.slit_fraction = sp.number("slit_fraction", Range{0.0, 1.0, false, true}, 0.0);
+  s.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
   root.section("damping").allow_keys({"local", "viscous"});
   root.section("time_step").allow_keys({"safety"});
@@ -236,6 +244,9 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.sigma_t = t.quantity("sigma_t", dim::kPressure, Range::positive());
   f.target.density = s.density;
   f.target.friction = f.micro.friction;
+  f.target.bond_gap = s.bond_gap;
+  f.target.slit_fraction = s.slit_fraction;
+  f.target.rolling_friction = s.rolling_friction;
   const io::ConfigNode tol = root.section("tolerance");
   tol.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
   f.target.tolerance.E = tol.number("E", Range::open(0.0, 1.0), 0.02);

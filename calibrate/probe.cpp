@@ -23,7 +23,13 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
                 s.approach_factor, s.stop_fraction,
                 kind == ProbeKind::kElastic ? s.elastic_strain : 0.0, s.radius, s.density, m.k_n,
                 m.R_n, kernel::kResultsRevision);
-  return key;
+  std::string k = key;
+  // Only the model options' own runs carry them, so the plain model's journals stay valid.
+  if (s.slit_fraction > 0.0 || s.rolling_friction > 0.0) {
+    std::snprintf(key, sizeof key, " slit=%.17g roll=%.17g", s.slit_fraction, s.rolling_friction);
+    k += key;
+  }
+  return k;
 }
 
 ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,

@@ -30,6 +30,11 @@ struct CalibrationTarget {
   double resolution = 0;
   double radius_ratio = 1.5;  ///< r_max / r_min [-]
   double friction = 0.5;      ///< sphere-sphere friction after debonding [-]
+  double bond_gap = 0.1;      ///< pairs bonded up to this gap x their mean radius, [0, 1] [-]
+  /// Fraction of the bonded pairs installed as slit interfaces, [0, 1) [-]; 0: the seed
+  /// paper's model (docs/calibration.md, "Slit interfaces").
+  double slit_fraction = 0.0;
+  double rolling_friction = 0.0;  ///< rolling resistance of broken and slit pairs, [0, 10] [-]
   /// R_T / R_n held fixed, in [1, 8] [-]; 0: searched in [1, 8]. The four targets leave it
   /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
   /// and it sets the bonds' shear strength, which cutting loads.

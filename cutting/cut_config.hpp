@@ -21,6 +21,7 @@ struct RockConfig {
   double radius = 0;                   ///< mean particle radius of the block [m]
   double radius_ratio = 1.5;           ///< [-]
   double bond_gap = 0.1;               ///< [-]
+  double slit_fraction = 0.0;          ///< bonded pairs installed as slit interfaces [-]
   double local_damping = 0.7;          ///< [-]
   double time_step_safety = 0.9;       ///< [-]
   /// The rock's strengths for the analytical models [Pa]: the calibrated specimens' verified

@@ -134,6 +134,25 @@ TEST(CutScene, ThickerHeldBottomHoldsEverySphereBelowItOnTheSamePacking) {
   EXPECT_EQ(thick.fixed, usual.fixed + newly_held);
 }
 
+TEST(CutScene, SlitRockKeepsItsBondedPairsAndSlitsTheDrawnFraction) {
+  auto scene = [](const std::string& slit) {
+    io::ConfigNode root(YAML::Load(kBase), "case.yaml", "");
+    root.set("rock.bond_gap", "0.8");
+    if (!slit.empty()) root.set("rock.slit_fraction", slit);
+    return cutting::make_cut_scene(cutting::read_cut_config(root));
+  };
+  const auto bonded = scene("");
+  const auto slit = scene("0.7");
+  const auto& a = *bonded.simulation;
+  const auto& b = *slit.simulation;
+  ASSERT_EQ(a.bond_count(), b.bond_count());  // the same pairs, bonded or slit
+  EXPECT_EQ(a.intact_bond_count(), a.bond_count());
+  const double kept = static_cast<double>(b.intact_bond_count()) / b.bond_count();
+  EXPECT_NEAR(kept, 0.3, 4.0 * std::sqrt(0.21 / b.bond_count()));
+  EXPECT_NE(cut_error(kBase, "rock.slit_fraction", "1").find("rock.slit_fraction"),
+            std::string::npos);
+}
+
 TEST(Chips, ClustersCutOffFromTheHeldBlockAreChipsAndLoneSpheresDebris) {
   kernel::Particles p;
   for (int k = 0; k < 4; ++k) p.add(Vec3(2e-3 * k, 0, 0), 1e-3, 2500);     // held chain

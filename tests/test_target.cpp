@@ -42,6 +42,22 @@ TEST(Target, OptionalKeys) {
   EXPECT_EQ(t.seeds, (std::vector<std::uint64_t>{4, 5}));
   EXPECT_EQ(t.strength_ratio, 0.0);
   EXPECT_DOUBLE_EQ(read(kGood + "strength_ratio: 2.5\n").strength_ratio, 2.5);
+  // The model options default to the seed paper's model.
+  EXPECT_DOUBLE_EQ(t.bond_gap, 0.1);
+  EXPECT_EQ(t.slit_fraction, 0.0);
+  EXPECT_EQ(t.rolling_friction, 0.0);
+  const auto slit = read(kGood + "bond_gap: 0.8\nslit_fraction: 0.7\nrolling_friction: 1\n");
+  EXPECT_DOUBLE_EQ(slit.bond_gap, 0.8);
+  EXPECT_DOUBLE_EQ(slit.slit_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(slit.rolling_friction, 1.0);
+}
+
+TEST(Target, ReadsTheShippedSlitSandstone) {
+  const auto t = calibrate::read_target(io::ConfigNode::load_file(
+      std::string(ROCKDEM_SOURCE_DIR) + "/data/targets/sandstone_slit.yaml"));
+  EXPECT_DOUBLE_EQ(t.sigma_c / t.sigma_t, 127.0 / 12.0);
+  EXPECT_GT(t.slit_fraction, 0.0);
+  EXPECT_GT(t.bond_gap, 0.3);  // wider than the default skin: slit pairs across real gaps
 }
 
 TEST(Target, BadTargetsNameTheKey) {
@@ -60,6 +76,10 @@ TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of(kGood + "resolution: 2\n").find("resolution"), std::string::npos);
   EXPECT_NE(error_of(kGood + "seeds: [1, x]\n").find("'seeds'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "strength_ratio: 9\n").find("'strength_ratio'"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "slit_fraction: 1\n").find("'slit_fraction'"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "bond_gap: 1.5\n").find("'bond_gap'"), std::string::npos);
+  EXPECT_NE(error_of(kGood + "rolling_friction: -1\n").find("'rolling_friction'"),
+            std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);
   EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 2 MPa}\ndensity: 1\n")
