@@ -624,8 +624,9 @@ void Simulation::compute_contact_forces() {
         contacts_.rolling[c].setZero();
         continue;
       }
-      rolling_resistance(rolling_, k.normal, p.angular_velocity[i], p.angular_velocity[j],
-                         p.radius[i], p.radius[j], r.normal_force, contacts_.rolling[c], dt);
+      contacts_.work[c] +=
+          rolling_resistance(rolling_, k.normal, p.angular_velocity[i], p.angular_velocity[j],
+                             p.radius[i], p.radius[j], r.normal_force, contacts_.rolling[c], dt);
       contacts_.torque_i[c] += contacts_.rolling[c];
       contacts_.torque_j[c] -= contacts_.rolling[c];
     }
@@ -1030,9 +1031,13 @@ double Simulation::contact_energy() const {
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const double overlap =
         contacts_.reach[c] - (p.position[contacts_.j[c]] - p.position[contacts_.i[c]]).norm();
-    if (overlap > 0.0)
-      e += 0.5 * contact_.k_n * overlap * overlap +
-           0.5 * contact_.k_T * contacts_.shear[c].squaredNorm();
+    if (overlap <= 0.0) continue;
+    e += 0.5 * contact_.k_n * overlap * overlap +
+         0.5 * contact_.k_T * contacts_.shear[c].squaredNorm();
+    if (rolling_.coefficient > 0.0) {
+      const double radius = rolling_radius(p.radius[contacts_.i[c]], p.radius[contacts_.j[c]]);
+      e += 0.5 * contacts_.rolling[c].squaredNorm() / (rolling_.k_T * radius * radius);
+    }
   }
   for (const auto& w : walls_)
     for (std::size_t c = 0; c < w.candidates.size(); ++c) {

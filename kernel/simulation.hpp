@@ -72,8 +72,9 @@ struct PassSeconds {
 
 /// Where the work done on the spheres has gone [J]. With W the boundary work and E0 the
 /// initial kinetic + elastic energy, W + E0 = kinetic + bond + contact + damping + friction +
-/// broken; balance_error() is the relative mismatch. Viscous and rolling-resistance
-/// dissipation are not itemised (both off by default): with them on, they show as error.
+/// broken; balance_error() is the relative mismatch. Plastic rolling counts as friction and the
+/// rolling springs as contact energy; viscous dissipation is not itemised (off by default):
+/// with it on, it shows as error.
 struct EnergyBudget {
   double boundary_work = 0;    ///< work of the moving walls and tools on the spheres
   double initial = 0;          ///< kinetic + elastic energy at the first step
@@ -81,7 +82,7 @@ struct EnergyBudget {
   double bond_elastic = 0;     ///< stored in intact bonds
   double contact_elastic = 0;  ///< stored in touching sphere-sphere and sphere-wall contacts
   double damping = 0;          ///< dissipated by local (Cundall) damping
-  double friction = 0;         ///< dissipated by Coulomb sliding
+  double friction = 0;         ///< dissipated by Coulomb sliding and plastic rolling
   double broken = 0;           ///< released by breaking bonds (less what their contacts keep)
   /// Kinetic energy removed from spheres put to sleep (set_awake) or frozen on escape.
   double frozen = 0;

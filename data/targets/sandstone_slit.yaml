@@ -1,7 +1,9 @@
 # The seed paper's sandstone (data/targets/sandstone.yaml) with the opt-in slit-interface model
 # (docs/calibration.md, "Slit interfaces"): 70 % of the pairs within a wide bonding gap are
 # installed unbonded, bearing compression and friction but no tension. The plain model cannot
-# reach this rock's sigma_c/sigma_t = 10.6; this one can.
+# reach this rock's sigma_c/sigma_t = 10.6; this one can. Its Brazilian strength scatters by
+# about 15 % from packing to packing (only 30 % of the pairs are bonded), so it fits and
+# verifies on six packings each instead of three.
 rock: sandstone-sandvik-slit
 target: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}
 density: 2500 kg/m^3
@@ -9,3 +11,5 @@ bond_gap: 0.8          # pairs up to 0.8 x their mean radius apart are bonded or
 slit_fraction: 0.7     # of those, the fraction installed as slit interfaces
 friction: 1.0          # Coulomb coefficient of slit and broken pairs
 rolling_friction: 1.0  # their rolling resistance (material.rolling_friction)
+seeds: [1, 2, 3, 4, 5, 6]
+verification_seeds: [1001, 1002, 1003, 1004, 1005, 1006]
