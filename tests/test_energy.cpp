@@ -70,44 +70,47 @@ TEST(EnergyBalance, LocalDampingWorkIsWhatTheBondLoses) {
       << " kinetic " << e.kinetic;
 }
 
-TEST(EnergyBalance, UcsToPostPeakClosesWithinOnePercent) {
-  const auto c = ts::lab_config(
-      "material: {k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5, "
-      "density: 2500 kg/m^3}\n"
-      "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3}\n"
-      "loading: {strain_rate: 10}\noutput: {snapshot: false, plot: false}\n",
-      calibrate::LabTest::kUcs);
+namespace {
+
+// Runs a small UCS past its peak and checks that the whole budget closes within 1 %.
+calibrate::LabResult expect_ucs_budget_closes(const std::string& material,
+                                              const std::string& specimen_extra) {
+  const auto c = ts::lab_config("material: {" + material +
+                                    ", density: 2500 kg/m^3}\n"
+                                    "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, "
+                                    "radius: 0.5 mm, seed: 3" +
+                                    specimen_extra +
+                                    "}\n"
+                                    "loading: {strain_rate: 10}\n"
+                                    "output: {snapshot: false, plot: false}\n",
+                                calibrate::LabTest::kUcs);
   const auto r = calibrate::run_ucs(c);
   const auto& e = r.energy;
   EXPECT_EQ(r.stop_reason, "post_peak");
-  EXPECT_GT(e.broken, 0.0);
-  EXPECT_GT(e.damping, 0.0);
   EXPECT_GT(e.friction, 0.0);
   EXPECT_LT(std::abs(e.balance_error()), 0.01)
       << "work " << e.boundary_work << " kinetic " << e.kinetic << " bonds " << e.bond_elastic
       << " contacts " << e.contact_elastic << " damping " << e.damping << " friction " << e.friction
       << " broken " << e.broken;
+  return r;
+}
+
+}  // namespace
+
+TEST(EnergyBalance, UcsToPostPeakClosesWithinOnePercent) {
+  const auto r = expect_ucs_budget_closes(
+      "k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 86 N, friction: 0.5", "");
+  EXPECT_GT(r.energy.broken, 0.0);
+  EXPECT_GT(r.energy.damping, 0.0);
 }
 
 // Slit interfaces bear compression from their installed length and carry rolling
 // resistance: its plastic work and its springs must be in the budget too.
 TEST(EnergyBalance, UcsWithSlitInterfacesAndRollingResistanceClosesWithinOnePercent) {
-  const auto c = ts::lab_config(
-      "material: {k_n: 5.4e6 N/m, k_T: 5.4e6 N/m, R_n: 86 N, R_T: 172 N, friction: 1, "
-      "rolling_friction: 1, density: 2500 kg/m^3}\n"
-      "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3, "
-      "bond_gap: 0.8, slit_fraction: 0.7}\n"
-      "loading: {strain_rate: 10}\noutput: {snapshot: false, plot: false}\n",
-      calibrate::LabTest::kUcs);
-  const auto r = calibrate::run_ucs(c);
-  const auto& e = r.energy;
-  EXPECT_EQ(r.stop_reason, "post_peak");
+  const auto r = expect_ucs_budget_closes(
+      "k_n: 5.4e6 N/m, k_T: 5.4e6 N/m, R_n: 86 N, R_T: 172 N, friction: 1, rolling_friction: 1",
+      ", bond_gap: 0.8, slit_fraction: 0.7");
   EXPECT_GT(r.slit_bonds, r.bonds / 2);
-  EXPECT_GT(e.friction, 0.0);
-  EXPECT_LT(std::abs(e.balance_error()), 0.01)
-      << "work " << e.boundary_work << " kinetic " << e.kinetic << " bonds " << e.bond_elastic
-      << " contacts " << e.contact_elastic << " damping " << e.damping << " friction " << e.friction
-      << " broken " << e.broken;
 }
 
 // A wall that would travel more than half the Verlet skin in one step would skip contacts:
