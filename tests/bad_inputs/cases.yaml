@@ -50,7 +50,7 @@
 - {kind: target, file: target/nan_strength.yaml, expect: "not a finite number"}
 - {kind: target, file: target/empty.yaml, expect: "the file is empty"}
 - {kind: params, file: params/unknown_top_key.yaml, expect: "unknown key"}
-- {kind: params, file: params/unknown_material_key.yaml, expect: "unknown key; did you mean 'friction'"}
+- {kind: params, file: params/unknown_material_key.yaml, expect: "unknown key; did you mean 'rolling_friction'"}
 - {kind: params, file: params/negative_stiffness.yaml, expect: "'material.k_n'"}
 - {kind: params, file: params/bad_status.yaml, expect: "'perfect' is not one of calibrated | unreachable | unverified"}
 - {kind: params, file: params/missing_target.yaml, expect: "'target': is missing"}

@@ -7,7 +7,7 @@ material:
   R_n: 367.71282264419261 N
   R_T: 2941.7025633906032 N
   friction: 0.5
-  rolling_friction: 0.1
+  bond_shear_friction: 0.1
   density: 2500 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
   radius: 0.0017857142857142859 m
