@@ -86,19 +86,25 @@ double pair_uniform(std::uint64_t seed, int i, int j) {
 
 }  // namespace
 
+void Simulation::release_bond(std::size_t b) {
+  bond_intact_[b] = 0;
+  --intact_bonds_;
+  // The pair now interacts by frictional contact from the bond's rest length; it must be on
+  // the contact list at once.
+  contacts_.push(bonds_.i[b], bonds_.j[b], Vec3::Zero(), bond_rest_[b]);
+  contact_gather_dirty_ = true;
+}
+
 int Simulation::slit_bonds(double fraction, std::uint64_t seed) {
   if (!(fraction >= 0.0 && fraction <= 1.0))
     throw std::invalid_argument("slit_bonds: the fraction must be in [0, 1]");
   int slit = 0;
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     if (!bond_intact_[b] || pair_uniform(seed, bonds_.i[b], bonds_.j[b]) >= fraction) continue;
-    bond_intact_[b] = 0;
-    --intact_bonds_;
-    contacts_.push(bonds_.i[b], bonds_.j[b], Vec3::Zero(), bond_rest_[b]);
+    release_bond(b);
     ++slit;
   }
   contacts_.resize_outputs();
-  contact_gather_dirty_ = true;
   needs_rebuild_ = true;
   return slit;
 }
@@ -574,16 +580,12 @@ void Simulation::break_bonds() {
     const double u = (p.position[j] - p.position[i]).norm() - bond_rest_[b];
     broken_energy_ += bond_brittle_energy(options_.bond, u, bonds_.shear[b]) -
                       (u < 0.0 ? 0.5 * contact_.k_n * u * u : 0.0);
-    bond_intact_[b] = 0;
-    --intact_bonds_;
     bonds_.force[b].setZero();
     bonds_.torque_i[b].setZero();
     bonds_.torque_j[b].setZero();
-    // The pair now interacts by frictional contact; it must be on the contact list at once.
-    contacts_.push(i, j, Vec3::Zero(), bond_rest_[b]);
+    release_bond(b);
     // A listed bond has an awake end, so its contact is active too.
     if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);
-    contact_gather_dirty_ = true;
   }
   if (contact_gather_dirty_) contacts_.resize_outputs();
 }

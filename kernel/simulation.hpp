@@ -202,6 +202,9 @@ class Simulation {
   void compute_bond_lanes(const long* b, double dt);
   BondArraysView bond_arrays_view();
   void break_bonds();
+  /// Turns intact bond b into a frictional contact reaching to its rest length (a break or a
+  /// slit); the caller resizes the contact outputs.
+  void release_bond(std::size_t b);
   void compute_contact_forces();
   void gather_forces();
   void compute_wall_forces();
