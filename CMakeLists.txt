@@ -158,6 +158,7 @@ add_executable(rockdem_tests
   tests/test_target.cpp
   tests/test_rolling.cpp
   tests/test_calibration.cpp
+  tests/test_probe.cpp
   tests/test_balanced_runs.cpp
   tests/test_shipped_params.cpp
   tests/test_energy.cpp

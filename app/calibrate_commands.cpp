@@ -35,6 +35,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.bond_gap = t.bond_gap;
   s.slit_fraction = t.slit_fraction;
   s.rolling_friction = t.rolling_friction;
+  s.discs_per_packing = t.discs_per_packing;
   o.fit_seeds = t.seeds;
   o.verify_seeds = t.verification_seeds;
   return o;

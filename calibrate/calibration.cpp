@@ -316,7 +316,7 @@ void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
                           const std::vector<ProbeResult>& runs) {
   const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   for (const auto& r : runs) {
-    o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : 2;
+    o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : opt_.setup.tests_per_full_run();
     o_.simulated_tests += r.dem_runs;
     o_.journaled += r.from_journal ? 1 : 0;
     o_.dem_seconds += r.seconds;
@@ -471,7 +471,9 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "near 4-5 when every pair within the bonding gap is bonded; slit interfaces reach "
         "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
         "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
-        "data/targets/sandstone_slit.yaml does";
+        "data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts "
+        "at 7-10x the plain model's force, set by the rolling resistance, docs/cutting.md, "
+        "\"Stop 26\")";
   describe_strength_ratio_family();
 }
 
@@ -515,7 +517,7 @@ void Driver::finish_verification() {
   o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
                        opt_.progress, opt_.output_dir);
   o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
-  o_.laboratory_tests += 2 * o_.verify_runs;
+  o_.laboratory_tests += opt_.setup.tests_per_full_run() * o_.verify_runs;
   o_.simulated_tests += runs;
   o_.journaled += static_cast<int>(journal_.reused() - reused_before);
   o_.dem_seconds += seconds;
@@ -607,7 +609,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
     nu.push_back(r.nu);
     c.push_back(r.sigma_c);
     t.push_back(r.sigma_t);
-    if (runs && !r.from_journal) *runs += 2;
+    if (runs && !r.from_journal) *runs += setup.tests_per_full_run();
     if (seconds) *seconds += r.seconds;
   }
   return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};

@@ -127,12 +127,15 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
     md << "\nModel option: " << o.suggestion << ".\n\n";
     if (!o.undetermined.empty()) md << "**Near-tie.** " << o.undetermined << ".\n\n";
   }
+  const int discs = opt.setup.discs_per_packing;
+  const std::string each = discs > 1 ? line("UCS + %d Brazilian discs each, σt their mean", discs)
+                                     : "UCS + Brazilian each";
   md << line(
-      "Cost: %d elastic probes, %d strength probes and %d verification runs (UCS + "
-      "Brazilian each): %d laboratory tests, %.0f s of DEM time summed over the tests (%d of them "
-      "simulated by the last invocation, %d runs read back from its journal).\n\n",
-      o.elastic_runs, o.strength_runs, o.verify_runs, o.laboratory_tests, o.dem_seconds,
-      o.simulated_tests, o.journaled);
+      "Cost: %d elastic probes, %d strength probes and %d verification runs (%s): %d laboratory "
+      "tests, %.0f s of DEM time summed over the tests (%d of them simulated by the last "
+      "invocation, %d runs read back from its journal).\n\n",
+      o.elastic_runs, o.strength_runs, o.verify_runs, each.c_str(), o.laboratory_tests,
+      o.dem_seconds, o.simulated_tests, o.journaled);
   md << "## Dimensionless response: DEM probes and fitted curves\n\n";
   md << "Elastic probes (small strain, unbreakable bonds) give ν and E·r/k_n against k_T/k_n; "
         "the full tests' values are offset from them by "

@@ -20,7 +20,13 @@ struct CalibrationSetup {
   /// "Slit interfaces"); 0: every pair bonded, the seed paper's model.
   double slit_fraction = 0.0;
   double rolling_friction = 0.0;  ///< rolling resistance coefficient of broken/slit pairs [-]
-  double local_damping = 0.7;     ///< Cundall local damping [-]
+  /// Brazilian discs per packing seed, in [1, 64] [-]: a strength probe or verification on
+  /// seed s runs one UCS (packing s) and this many discs (packings disc_seed(s, k)), and its
+  /// sigma_t is their mean. A rock whose tensile strength scatters far more than its other
+  /// properties (the slit interfaces: ~12 % a disc against ~4 % for sigma_c) needs it, and a
+  /// disc costs a ninth of a UCS test (docs/calibration.md, "Slit interfaces").
+  int discs_per_packing = 1;
+  double local_damping = 0.7;  ///< Cundall local damping [-]
   double time_step_safety = 0.9;
   /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:
   /// the platen speed against the sound speed of the lattice, per bond breaking stretch.
@@ -46,6 +52,8 @@ struct CalibrationSetup {
   double elastic_strain = 0.0;
 
   double diameter() const { return 2.0 * radius * resolution; }  ///< UCS and Brazilian [m]
+  /// Laboratory tests of one strength probe or verification run: the UCS and its discs.
+  int tests_per_full_run() const { return 1 + discs_per_packing; }
   double ucs_height() const { return 2.0 * diameter(); }
   double disc_thickness() const { return 0.5 * diameter(); }
   /// The strain rate [1/s] of a test of length `length` [m] with normal stiffness k_n [N/m]
@@ -55,6 +63,12 @@ struct CalibrationSetup {
   }
   double strain_rate(double k_n, double R_n, double length, double rate) const;
 };
+
+/// The packing seed of Brazilian disc k (0-based) of packing seed `seed`: the packing itself
+/// for k = 0, so that one disc per packing is the plain calibration; seed + k x 10^9 beyond.
+inline std::uint64_t disc_seed(std::uint64_t seed, int k) {
+  return seed + static_cast<std::uint64_t>(k) * 1'000'000'000ULL;
+}
 
 /// Which runs a laboratory configuration is for.
 enum class ProbeKind {

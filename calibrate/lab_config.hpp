@@ -10,6 +10,11 @@
 
 namespace rockdem::calibrate {
 
+/// The slit fraction every input accepts (`specimen.slit_fraction`, TARGET.yaml
+/// `slit_fraction`, `rock.slit_fraction`), [0, 1) [-]: at 1 no pair would stay bonded, a rock
+/// without cohesion, which no calibration or cut can use.
+inline io::Range slit_fraction_range() { return {0.0, 1.0, false, true}; }
+
 enum class LabTest { kUcs, kBrazilian };
 
 struct MaterialConfig {

@@ -93,6 +93,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   if (s.slit_fraction > 0.0)
     y << YAML::Key << "slit_fraction" << YAML::Value << s.slit_fraction
       << YAML::Comment("bonded pairs installed as slit interfaces");
+  if (s.discs_per_packing > 1)
+    y << YAML::Key << "discs_per_packing" << YAML::Value << s.discs_per_packing
+      << YAML::Comment("Brazilian discs per packing seed; sigma_t is their mean");
   y << YAML::Key << "ucs" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "shape"
     << YAML::Value << "cylinder" << YAML::Key << "diameter" << YAML::Value
     << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
@@ -213,13 +216,14 @@ ParamsFile read_params(const io::ConfigNode& root) {
   s.density = m.quantity("density", dim::kDensity, Range::positive());
   if (!root.has("specimen")) root.fail("specimen", "is missing");
   const io::ConfigNode sp = root.section("specimen");
-  sp.allow_keys(
-      {"radius", "radius_ratio", "resolution", "bond_gap", "slit_fraction", "ucs", "brazilian"});
+  sp.allow_keys({"radius", "radius_ratio", "resolution", "bond_gap", "slit_fraction",
+                 "discs_per_packing", "ucs", "brazilian"});
   s.radius = sp.quantity("radius", dim::kLength, Range::positive());
   s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
   s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
   s.bond_gap = sp.number("bond_gap", Range::closed(0.0, 1.0));
-  s.slit_fraction = sp.number("slit_fraction", Range{0.0, 1.0, false, true}, 0.0);
+  s.slit_fraction = sp.number("slit_fraction", slit_fraction_range(), 0.0);
+  s.discs_per_packing = static_cast<int>(sp.integer("discs_per_packing", 1, 64, 1));
   s.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
   root.section("damping").allow_keys({"local", "viscous"});
@@ -247,6 +251,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.bond_gap = s.bond_gap;
   f.target.slit_fraction = s.slit_fraction;
   f.target.rolling_friction = s.rolling_friction;
+  f.target.discs_per_packing = s.discs_per_packing;
   const io::ConfigNode tol = root.section("tolerance");
   tol.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
   f.target.tolerance.E = tol.number("E", Range::open(0.0, 1.0), 0.02);

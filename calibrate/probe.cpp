@@ -29,8 +29,40 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
     std::snprintf(key, sizeof key, " slit=%.17g roll=%.17g", s.slit_fraction, s.rolling_friction);
     k += key;
   }
+  if (s.discs_per_packing > 1 && kind != ProbeKind::kElastic)
+    k += " discs=" + std::to_string(s.discs_per_packing);
   return k;
 }
+
+namespace {
+
+struct DiscMean {
+  double sigma_t = 0;  ///< mean over the discs [Pa]
+  double seconds = 0, steps = 0;
+};
+
+// The setup's Brazilian discs of packing `seed`; with an output stem, each disc's result goes
+// to STEM_brazilian.yaml (disc 1) or STEM_brazilian_discK.yaml.
+DiscMean run_discs(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
+                   ProbeKind kind, const std::string& output_stem) {
+  DiscMean out;
+  for (int k = 0; k < s.discs_per_packing; ++k) {
+    LabConfig config = lab_config_for(s, m, disc_seed(seed, k), LabTest::kBrazilian, kind);
+    const LabResult disc = run_brazilian(config);
+    out.sigma_t += disc.sigma_t / s.discs_per_packing;
+    out.seconds += disc.wall_seconds + disc.setup_seconds;
+    out.steps += static_cast<double>(disc.steps);
+    if (!output_stem.empty()) {
+      config.output.plot = true;
+      const std::string name =
+          k == 0 ? "_brazilian.yaml" : "_brazilian_disc" + std::to_string(k + 1) + ".yaml";
+      write_lab_result(output_stem + name, config, disc, {"<calibration>", 1, "", {}});
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
                       ProbeKind kind, Journal& journal) {
@@ -50,11 +82,11 @@ ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::
   out.dem_runs = 1;
   double sigma_t = 0.0;
   if (kind == ProbeKind::kStrength) {
-    const LabResult disc = run_brazilian(lab_config_for(s, m, seed, LabTest::kBrazilian, kind));
-    sigma_t = disc.sigma_t;
-    out.seconds += disc.wall_seconds + disc.setup_seconds;
-    out.steps += static_cast<double>(disc.steps);
-    out.dem_runs = 2;
+    const DiscMean discs = run_discs(s, m, seed, kind, "");
+    sigma_t = discs.sigma_t;
+    out.seconds += discs.seconds;
+    out.steps += discs.steps;
+    out.dem_runs = s.tests_per_full_run();
   }
   const double sigma_c = kind == ProbeKind::kStrength ? ucs.sigma_c : 0.0;
   out.response = to_dimensionless(ucs.E, ucs.nu, sigma_c, sigma_t, m.k_n, m.R_n, s.radius);
@@ -77,20 +109,17 @@ VerificationResult run_verification(const CalibrationSetup& s, const MicroParame
     return out;
   }
   LabConfig ucs_config = lab_config_for(s, m, seed, LabTest::kUcs, ProbeKind::kVerify);
-  LabConfig disc_config = lab_config_for(s, m, seed, LabTest::kBrazilian, ProbeKind::kVerify);
   const LabResult ucs = run_ucs(ucs_config);
-  const LabResult disc = run_brazilian(disc_config);
   if (!output_stem.empty()) {
-    ucs_config.output.plot = disc_config.output.plot = true;
+    ucs_config.output.plot = true;
     write_lab_result(output_stem + "_ucs.yaml", ucs_config, ucs, {"<calibration>", 1, "", {}});
-    write_lab_result(output_stem + "_brazilian.yaml", disc_config, disc,
-                     {"<calibration>", 1, "", {}});
   }
+  const DiscMean discs = run_discs(s, m, seed, ProbeKind::kVerify, output_stem);
   out = {ucs.E,
          ucs.nu,
          ucs.sigma_c,
-         disc.sigma_t,
-         ucs.wall_seconds + ucs.setup_seconds + disc.wall_seconds + disc.setup_seconds,
+         discs.sigma_t,
+         ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
          false};
   journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds});
   return out;

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 
+#include "calibrate/lab_config.hpp"
+
 namespace rockdem::calibrate {
 
 CalibrationTarget read_target(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
-                   "bond_gap", "slit_fraction", "rolling_friction", "strength_ratio", "tolerance",
-                   "seeds", "verification_seeds"});
+                   "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
+                   "strength_ratio", "tolerance", "seeds", "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -28,8 +30,9 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.radius_ratio = root.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
   t.friction = root.number("friction", Range::closed(0.0, 10.0), 0.5);
   t.bond_gap = root.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
-  t.slit_fraction = root.number("slit_fraction", Range{0.0, 1.0, false, true}, 0.0);
+  t.slit_fraction = root.number("slit_fraction", slit_fraction_range(), 0.0);
   t.rolling_friction = root.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
+  t.discs_per_packing = static_cast<int>(root.integer("discs_per_packing", 1, 64, 1));
   if (root.has("strength_ratio"))
     t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
   const io::ConfigNode tolerance = root.section("tolerance");

@@ -35,6 +35,9 @@ struct CalibrationTarget {
   /// paper's model (docs/calibration.md, "Slit interfaces").
   double slit_fraction = 0.0;
   double rolling_friction = 0.0;  ///< rolling resistance of broken and slit pairs, [0, 10] [-]
+  /// Brazilian discs per packing seed, [1, 64] [-]: sigma_t of a packing is their mean
+  /// (CalibrationSetup::discs_per_packing).
+  int discs_per_packing = 1;
   /// R_T / R_n held fixed, in [1, 8] [-]; 0: searched in [1, 8]. The four targets leave it
   /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
   /// and it sets the bonds' shear strength, which cutting loads.

@@ -149,6 +149,8 @@ TEST(CutScene, SlitRockKeepsItsBondedPairsAndSlitsTheDrawnFraction) {
   EXPECT_EQ(a.intact_bond_count(), a.bond_count());
   const double kept = static_cast<double>(b.intact_bond_count()) / b.bond_count();
   EXPECT_NEAR(kept, 0.3, 4.0 * std::sqrt(0.21 / b.bond_count()));
+  EXPECT_EQ(bonded.slit_pairs, 0);
+  EXPECT_EQ(slit.slit_pairs, b.bond_count() - b.intact_bond_count());  // reported in RESULT.yaml
   EXPECT_NE(cut_error(kBase, "rock.slit_fraction", "1").find("rock.slit_fraction"),
             std::string::npos);
 }

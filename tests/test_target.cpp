@@ -50,6 +50,8 @@ TEST(Target, OptionalKeys) {
   EXPECT_DOUBLE_EQ(slit.bond_gap, 0.8);
   EXPECT_DOUBLE_EQ(slit.slit_fraction, 0.7);
   EXPECT_DOUBLE_EQ(slit.rolling_friction, 1.0);
+  EXPECT_EQ(t.discs_per_packing, 1);
+  EXPECT_EQ(read(kGood + "discs_per_packing: 4\n").discs_per_packing, 4);
 }
 
 TEST(Target, ReadsTheShippedSlitSandstone) {
@@ -79,6 +81,10 @@ TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of(kGood + "slit_fraction: 1\n").find("'slit_fraction'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "bond_gap: 1.5\n").find("'bond_gap'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "rolling_friction: -1\n").find("'rolling_friction'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "discs_per_packing: 0\n").find("'discs_per_packing'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "discs_per_packing: 2.5\n").find("'discs_per_packing'"),
             std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);

@@ -1,0 +1,81 @@
+// Probes and verification runs with several Brazilian discs per packing
+// (CalibrationSetup::discs_per_packing): sigma_t is the mean of the discs' own tests, the UCS
+// is untouched, every disc is counted, and the journal keeps one disc and several apart.
+#include <gtest/gtest.h>
+
+#include "calibrate/lab_brazilian.hpp"
+#include "calibrate/probe.hpp"
+#include "test_helpers.hpp"
+
+using namespace rockdem;
+
+namespace {
+
+calibrate::CalibrationSetup small_setup(int discs) {
+  calibrate::CalibrationSetup s;
+  s.radius = 0.5e-3;
+  s.resolution = 8;
+  s.density = 2500;
+  s.dimensionless_rate = 1e-2;
+  s.discs_per_packing = discs;
+  return s;
+}
+
+const calibrate::MicroParameters kMicro{5e7, 0.3 * 5e7, 50.0, 100.0, 0.5};
+constexpr std::uint64_t kSeed = 3;
+
+// The discs run on their own, by the lab's Brazilian test, as a user would run them [Pa].
+double mean_of_discs(const calibrate::CalibrationSetup& s, calibrate::ProbeKind kind) {
+  double sum = 0.0;
+  for (int k = 0; k < s.discs_per_packing; ++k)
+    sum += calibrate::run_brazilian(calibrate::lab_config_for(s, kMicro,
+                                                              calibrate::disc_seed(kSeed, k),
+                                                              calibrate::LabTest::kBrazilian, kind))
+               .sigma_t;
+  return sum / s.discs_per_packing;
+}
+
+}  // namespace
+
+TEST(Probe, DiscSeedsKeepTheFirstDiscOnThePackingAndTheOthersApart) {
+  EXPECT_EQ(calibrate::disc_seed(7, 0), 7u);
+  EXPECT_NE(calibrate::disc_seed(7, 1), calibrate::disc_seed(8, 0));
+  EXPECT_NE(calibrate::disc_seed(7, 1), calibrate::disc_seed(7, 2));
+  EXPECT_NE(calibrate::disc_seed(1, 1), 1001u);  // never a default verification seed
+}
+
+TEST(Probe, SeveralDiscsAverageTheirTensileStrengthsAndLeaveTheUcsAlone) {
+  const auto one = small_setup(1), three = small_setup(3);
+  calibrate::Journal journal("");
+  const auto single =
+      calibrate::run_probe(one, kMicro, kSeed, calibrate::ProbeKind::kStrength, journal);
+  const auto averaged =
+      calibrate::run_probe(three, kMicro, kSeed, calibrate::ProbeKind::kStrength, journal);
+  EXPECT_FALSE(averaged.from_journal);  // a different key from the one-disc probe
+  EXPECT_EQ(single.dem_runs, 2);
+  EXPECT_EQ(averaged.dem_runs, 4);
+  EXPECT_EQ(averaged.response.compressive, single.response.compressive);
+  EXPECT_EQ(averaged.response.modulus, single.response.modulus);
+  const double r2_over_Rn = one.radius * one.radius / kMicro.R_n;
+  EXPECT_NEAR(single.response.tensile,
+              mean_of_discs(one, calibrate::ProbeKind::kStrength) * r2_over_Rn, 1e-12);
+  const double mean = mean_of_discs(three, calibrate::ProbeKind::kStrength) * r2_over_Rn;
+  EXPECT_NEAR(averaged.response.tensile, mean, 1e-12 * mean);
+  EXPECT_NE(averaged.response.tensile, single.response.tensile);  // the discs differ
+}
+
+TEST(Probe, VerificationAveragesTheDiscsAndWritesEachOne) {
+  const auto three = small_setup(3);
+  calibrate::Journal journal("");
+  const auto dir = ts::scratch("probe-discs");
+  const auto v =
+      calibrate::run_verification(three, kMicro, kSeed, journal, (dir / "seed3").string());
+  const double mean = mean_of_discs(three, calibrate::ProbeKind::kVerify);
+  EXPECT_NEAR(v.sigma_t, mean, 1e-12 * mean);
+  EXPECT_TRUE(std::filesystem::exists(dir / "seed3_brazilian.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "seed3_brazilian_disc3.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "seed3_brazilian_disc4.yaml"));
+  const auto again = calibrate::run_verification(three, kMicro, kSeed, journal);
+  EXPECT_TRUE(again.from_journal);
+  EXPECT_EQ(again.sigma_t, v.sigma_t);
+}
