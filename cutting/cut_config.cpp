@@ -39,7 +39,7 @@ RockConfig read_rock(const ConfigNode& root) {
     c.calibrated_radius = specimen.quantity("radius", dim::kLength, Range::positive());
     c.radius_ratio = specimen.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
     c.bond_gap = specimen.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
-    c.slit_fraction = specimen.number("slit_fraction", Range{0.0, 1.0, false, true}, 0.0);
+    c.slit_fraction = specimen.number("slit_fraction", calibrate::slit_fraction_range(), 0.0);
     c.local_damping = params.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
     c.time_step_safety =
         params.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
@@ -62,7 +62,7 @@ RockConfig read_rock(const ConfigNode& root) {
   c.radius = r.quantity("radius", dim::kLength, Range::positive(), c.calibrated_radius);
   c.radius_ratio = r.number("radius_ratio", Range::closed(1.0, 10.0), c.radius_ratio);
   c.bond_gap = r.number("bond_gap", Range::closed(0.0, 1.0), c.bond_gap);
-  c.slit_fraction = r.number("slit_fraction", Range{0.0, 1.0, false, true}, c.slit_fraction);
+  c.slit_fraction = r.number("slit_fraction", calibrate::slit_fraction_range(), c.slit_fraction);
   c.material = rescale_material(c.material, c.calibrated_radius, c.radius);
   return c;
 }

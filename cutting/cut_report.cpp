@@ -255,17 +255,20 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << "balance_error" << YAML::Value << e.balance_error() << YAML::EndMap << YAML::Comment("J");
   y << YAML::Key << "block" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "particles" << YAML::Value << r.particles << YAML::Key << "bonds" << YAML::Value << r.bonds
-    << YAML::Key << "held" << YAML::Value << r.fixed << YAML::Key << "held_layer" << YAML::Value
-    << r.held_layer << YAML::Key << "bottom_layer" << YAML::Value << r.bottom_layer << YAML::Key
-    << "mean_radius" << YAML::Value << r.mean_radius << YAML::Key << "solid_fraction" << YAML::Value
-    << r.solid_fraction << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq
-    << c.block.length << c.block.width << c.block.height << YAML::EndSeq << YAML::EndMap;
+    << YAML::Key << "bond_gap" << YAML::Value << c.rock.bond_gap << YAML::Key << "slit_fraction"
+    << YAML::Value << c.rock.slit_fraction << YAML::Key << "slit_pairs" << YAML::Value
+    << r.slit_pairs << YAML::Key << "held" << YAML::Value << r.fixed << YAML::Key << "held_layer"
+    << YAML::Value << r.held_layer << YAML::Key << "bottom_layer" << YAML::Value << r.bottom_layer
+    << YAML::Key << "mean_radius" << YAML::Value << r.mean_radius << YAML::Key << "solid_fraction"
+    << YAML::Value << r.solid_fraction << YAML::Key << "size" << YAML::Value << YAML::Flow
+    << YAML::BeginSeq << c.block.length << c.block.width << c.block.height << YAML::EndSeq
+    << YAML::EndMap;
   const auto& m = c.rock.material;
   y << YAML::Key << "material" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "k_n"
     << YAML::Value << m.k_n << YAML::Key << "k_T" << YAML::Value << m.k_T << YAML::Key << "R_n"
     << YAML::Value << m.R_n << YAML::Key << "R_T" << YAML::Value << m.R_T << YAML::Key << "friction"
-    << YAML::Value << m.friction << YAML::Key << "density" << YAML::Value << m.density
-    << YAML::EndMap
+    << YAML::Value << m.friction << YAML::Key << "rolling_friction" << YAML::Value
+    << m.rolling_friction << YAML::Key << "density" << YAML::Value << m.density << YAML::EndMap
     << YAML::Comment("SI; rescaled from the parameter file's radius by Huang's scaling");
   y << YAML::Key << "params" << YAML::Value << c.rock.params_file;
   y << YAML::Key << "cost" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "steps"

@@ -102,7 +102,8 @@ CutScene make_cut_scene(const CutConfig& c) {
   o.max_escaped_fraction = 0.2;
   scene.simulation = std::make_unique<kernel::Simulation>(std::move(particles), o);
   scene.simulation->bond_neighbours(c.rock.bond_gap);
-  if (c.rock.slit_fraction > 0.0) scene.simulation->slit_bonds(c.rock.slit_fraction, c.block.seed);
+  if (c.rock.slit_fraction > 0.0)
+    scene.slit_pairs = scene.simulation->slit_bonds(c.rock.slit_fraction, c.block.seed);
 
   kernel::Tool tool;
   tool.mesh = posed_mesh(c);

@@ -24,6 +24,7 @@ struct CutScene {
   double bottom_layer = 0;    ///< thickness of the held bottom layer [m]
   double solid_fraction = 0;  ///< of the block packing [-]
   int fixed = 0;              ///< held spheres
+  int slit_pairs = 0;         ///< pairs installed as slit interfaces (rock.slit_fraction)
   double travel = 0;          ///< tip travel per pass [m]
   double duration = 0;        ///< time per pass [s]
   kernel::Tool tool_start;    ///< the tool at the start of pass 0 (pose, kinematics)
