@@ -2,10 +2,10 @@
 rock: sandstone-sandvik-slit
 status: unverified
 material:
-  k_n: 33750308.008679524 N/m
-  k_T: 20465568.080484442 N/m
-  R_n: 215.33417751726134 N
-  R_T: 491.75650923205149 N
+  k_n: 33768457.283322349 N/m
+  k_T: 20383433.983635183 N/m
+  R_n: 218.58916037685336 N
+  R_T: 466.37262033256479 N
   friction: 1
   rolling_friction: 1
   density: 2500 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
@@ -15,57 +15,58 @@ specimen:
   resolution: 14  # particles across the specimen diameter, D/(2r)
   bond_gap: 0.80000000000000004
   slit_fraction: 0.69999999999999996  # bonded pairs installed as slit interfaces
+  discs_per_packing: 6  # Brazilian discs per packing seed; sigma_t is their mean
   ucs: {shape: cylinder, diameter: 50 mm, height: 100 mm}
   brazilian: {shape: disc, diameter: 50 mm, height: 25 mm}
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
   dimensionless_rate: 0.0080000000000000002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.78591597886187137 1/s
-  brazilian_strain_rate: 1.5718319577237427 1/s
+  ucs_strain_rate: 0.79758143209352206 1/s
+  brazilian_strain_rate: 1.5951628641870441 1/s
   approach_factor: 4
   elastic_rate: 0.0040000000000000001  # dimensionless rate of the elastic-only probes
 time_step: {safety: 0.90000000000000002}
 dimensionless:
-  k_T/k_n: 0.6063816684345914
-  R_T/R_n: 2.2836900063977628
-  R_n/(k_n r): 0.0035729196716858137  # breaking stretch of the result
-  E r/k_n: 0.98887986419018747
-  sigma_c r^2/R_n: 1.8953758485449044
-  sigma_t r^2/R_n: 0.17629124423356737  # means over the fitting packings
+  k_T/k_n: 0.60362348841154212
+  R_T/R_n: 2.1335578558814463
+  R_n/(k_n r): 0.0036249784461280083  # breaking stretch of the result
+  E r/k_n: 0.98834837848761703
+  sigma_c r^2/R_n: 1.8676300155374947
+  sigma_t r^2/R_n: 0.17361948197935276  # means over the fitting packings
 target: {E: 18690 MPa, nu: 0.23000000000000001, sigma_c: 127 MPa, sigma_t: 12 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 achieved:
-  E: {mean: 18680.56243234485 MPa, std: 216.57337847763776 MPa, n: 6, values: [18769.932950006325, 18580.609131675683, 18860.185507991875, 18965.531054400384, 18451.463051130595, 18455.652898864231]}
-  nu: {mean: 0.23114057313325151, std: 0.0026764025937252483, n: 6, values: [0.22797606773316823, 0.23458533210888002, 0.2283160774987664, 0.23272644703311154, 0.23039844869085385, 0.23284106573472907]}
-  sigma_c: {mean: 132.06736723589842 MPa, std: 3.1583070426229529 MPa, n: 6, values: [129.73785178387371, 131.40665661175677, 136.40647523458438, 132.19556614536847, 127.85923325360737, 134.79842038619972]}
-  sigma_t: {mean: 11.829742472632409 MPa, std: 1.8485054855572627 MPa, n: 6, values: [12.830775545482803, 14.235933667003682, 13.056640591515308, 10.672553334403743, 9.253379293915442, 10.929172403473487]}
-errors: {E: -0.00050495279053774933, nu: 0.001140573133251499, sigma_c: 0.03990052941652289, sigma_t: -0.014188127280632457}  # verified means against targets; relative, nu absolute
+  E: {mean: 18665.922501768495 MPa, std: 185.41722948957451 MPa, n: 8, values: [18765.261699051509, 18562.724700436662, 18866.555833882256, 18945.952373394051, 18442.895206439287, 18452.850037462427, 18593.135235705107, 18698.004927776641]}
+  nu: {mean: 0.23244816884753744, std: 0.0029504482556751708, n: 8, values: [0.22898791819988845, 0.23561941591252733, 0.22878882052015637, 0.23387015101344483, 0.23103068453380718, 0.23369670229990874, 0.23664999577719317, 0.23094166252337303]}
+  sigma_c: {mean: 131.42363260614516 MPa, std: 2.5860940770701628 MPa, n: 8, values: [132.99146796449952, 130.2905073075394, 135.09253698617047, 132.99278959345693, 127.06603180290801, 132.71564623402853, 128.87639753752836, 131.36368342303007]}
+  sigma_t: {mean: 11.664938564673108 MPa, std: 0.30609486300885008 MPa, n: 8, values: [11.526578610293628, 11.788784056060775, 11.417381228391337, 11.927303722777445, 12.211687313836833, 11.382881834108368, 11.335394685425035, 11.729497066491421]}
+errors: {E: -0.0012882556571164328, nu: 0.0024481688475374297, sigma_c: 0.034831752804292737, sigma_t: -0.027921786277241067}  # verified means against targets; relative, nu absolute
 fitting:
-  seeds: [1, 2, 3, 4, 5, 6]
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   achieved:
-    E: {mean: 18690 MPa, std: 174.31023063500015 MPa, n: 6, values: [18484.124382306432, 18931.197878916308, 18495.322570885841, 18726.245040372043, 18799.34648379881, 18703.763643720573]}
-    nu: {mean: 0.23023354506875263, std: 0.0031603676980518133, n: 6, values: [0.23440416338170672, 0.228528754994369, 0.23376192420220557, 0.22996390694009128, 0.22797613360879349, 0.22676638728534954]}
-    sigma_c: {mean: 127.99245294203146 MPa, std: 5.9633028735832703 MPa, n: 6, values: [133.21591226500777, 135.28625007316799, 119.37942824336317, 123.25649557442586, 128.83348131989487, 127.98315017632912]}
-    sigma_t: {mean: 11.904735833254167 MPa, std: 1.3251365784249372 MPa, n: 6, values: [11.634298174708894, 11.357184713195442, 10.885583844214208, 10.476971519926876, 13.538109272961721, 13.536267474517858]}
+    E: {mean: 18690.000000000004 MPa, std: 174.81145872871227 MPa, n: 8, values: [18473.341484510922, 18895.598226518327, 18478.217285217452, 18711.138194636245, 18788.81935317285, 18692.03861948755, 18920.073877931183, 18560.772958525486]}
+    nu: {mean: 0.23012222504483346, std: 0.0036625656486518896, n: 8, values: [0.2354253764736183, 0.22956584426038734, 0.23479828590810012, 0.23097011238338461, 0.22901873822806157, 0.22778627655532058, 0.22924387722943942, 0.22416928932035546]}
+    sigma_c: {mean: 128.0252171043621 MPa, std: 5.1918707955161558 MPa, n: 8, values: [128.8210178971018, 131.56204028961344, 120.32105939235001, 121.30526167941917, 126.2286191107423, 128.32630783673329, 134.36034682679764, 133.27708380213903]}
+    sigma_t: {mean: 11.901539217635943 MPa, std: 0.43062377436872024 MPa, n: 8, values: [11.982236812609774, 11.669793640636017, 11.893200221184683, 11.540635201957455, 11.51799910976867, 11.563462551958434, 12.328905671991668, 12.71608053098084]}
 verification:
-  seeds: [1001, 1002, 1003, 1004, 1005, 1006]
+  seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008]
 cost:
-  elastic_probes: 42  # small-strain UCS, unbreakable bonds
-  strength_probes: 24  # UCS + Brazilian to just past the peak
-  verification_runs: 6  # full UCS + Brazilian
-  full_runs: 30
-  laboratory_tests: 102  # UCS and Brazilian tests used, journaled ones included
+  elastic_probes: 56  # small-strain UCS, unbreakable bonds
+  strength_probes: 32  # UCS + Brazilian to just past the peak
+  verification_runs: 8  # full UCS + Brazilian
+  full_runs: 40
+  laboratory_tests: 336  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 0  # of those, simulated by this invocation
-  read_from_journal: 72
-  dem_seconds: 3048.3062121220005  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 0.0072423210000000003  # this invocation
+  read_from_journal: 96
+  dem_seconds: 5435.8118322269984  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 0.010413407  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 34ae592-dirty
-  date: 2026-12-18T23:34:20Z
+  commit: 757fea5
+  date: 2026-12-19T04:38:41Z
   target_file: data/targets/sandstone_slit.yaml
   command: build/rockdem calibrate data/targets/sandstone_slit.yaml -o data/params/sandstone_slit.yaml --threads 2
   inputs:
-    data/targets/sandstone_slit.yaml: d693aa5883f840fd
-  input_hash: dccd1ba2d7578f6b  # FNV-1a 64 of the input files and the command line
+    data/targets/sandstone_slit.yaml: 5e0119edcd30af98
+  input_hash: 254460ba9217ca32  # FNV-1a 64 of the input files and the command line

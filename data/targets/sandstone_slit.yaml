@@ -2,8 +2,9 @@
 # (docs/calibration.md, "Slit interfaces"): 70 % of the pairs within a wide bonding gap are
 # installed unbonded, bearing compression and friction but no tension. The plain model cannot
 # reach this rock's sigma_c/sigma_t = 10.6; this one can. Its Brazilian strength scatters by
-# about 15 % from packing to packing (only 30 % of the pairs are bonded), so it fits and
-# verifies on six packings each instead of three.
+# about 12 % from disc to disc (only 30 % of the pairs are bonded) against about 4 % for
+# sigma_c, so each packing seed gets six Brazilian discs (a disc costs a ninth of a UCS test),
+# and it fits and verifies on eight packings each instead of three.
 rock: sandstone-sandvik-slit
 target: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}
 density: 2500 kg/m^3
@@ -11,5 +12,6 @@ bond_gap: 0.8          # pairs up to 0.8 x their mean radius apart are bonded or
 slit_fraction: 0.7     # of those, the fraction installed as slit interfaces
 friction: 1.0          # Coulomb coefficient of slit and broken pairs
 rolling_friction: 1.0  # their rolling resistance (material.rolling_friction)
-seeds: [1, 2, 3, 4, 5, 6]
-verification_seeds: [1001, 1002, 1003, 1004, 1005, 1006]
+discs_per_packing: 6   # Brazilian discs per packing seed; sigma_t is their mean
+seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+verification_seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008]
