@@ -134,11 +134,11 @@ int run_verify(const CommandLine& cl) {
     seeds.clear();
     for (int k = 0; k < cl.seeds; ++k) seeds.push_back(1001 + static_cast<std::uint64_t>(k));
   }
-  for (auto s : seeds)
-    for (auto f : params.fit_seeds)
-      if (s == f)
-        throw io::InputError(cl.config + ": verification seed " + std::to_string(s) +
-                             " was used in fitting (fitting.seeds)");
+  const std::string shared =
+      shared_packing(params.fit_seeds, seeds, params.setup.discs_per_packing);
+  if (!shared.empty())
+    throw io::InputError(cl.config + ": " + shared + " (fitting.seeds); verification needs " +
+                         "fresh packings");
   const std::string output = cl.output.empty()
                                  ? "results/" + fs::path(cl.config).stem().string() + "_verify.yaml"
                                  : cl.output;

@@ -1,6 +1,7 @@
 #include "calibrate/calibration_setup.hpp"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace rockdem::calibrate {
@@ -53,6 +54,21 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   n["output"]["plot"] = false;
   n["output"]["samples"] = 1000;
   return read_lab_config(io::ConfigNode(n, "<calibration>", ""), test);
+}
+
+std::string shared_packing(const std::vector<std::uint64_t>& fit_seeds,
+                           const std::vector<std::uint64_t>& verify_seeds, int discs_per_packing) {
+  std::map<std::uint64_t, std::string> fitting;  // packing -> which fitting disc it is
+  for (std::uint64_t f : fit_seeds)
+    for (int j = 0; j < discs_per_packing; ++j)
+      fitting.emplace(disc_seed(f, j),
+                      "disc " + std::to_string(j) + " of fitting seed " + std::to_string(f));
+  for (std::uint64_t v : verify_seeds)
+    for (int i = 0; i < discs_per_packing; ++i)
+      if (auto hit = fitting.find(disc_seed(v, i)); hit != fitting.end())
+        return "disc " + std::to_string(i) + " of seed " + std::to_string(v) + " is packing " +
+               std::to_string(hit->first) + ", also " + hit->second;
+  return "";
 }
 
 }  // namespace rockdem::calibrate

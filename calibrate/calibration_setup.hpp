@@ -4,6 +4,7 @@
 // written into PARAMS.yaml, so `rockdem verify` runs exactly the tests that were fitted.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "calibrate/lab_config.hpp"
 #include "calibrate/scaling.hpp"
@@ -69,6 +70,12 @@ struct CalibrationSetup {
 inline std::uint64_t disc_seed(std::uint64_t seed, int k) {
   return seed + static_cast<std::uint64_t>(k) * 1'000'000'000ULL;
 }
+
+/// A description of the first packing that a verification seed's discs share with a fitting
+/// seed's discs ("disc 1 of seed 7 is packing ..., also disc 0 of fitting seed ..."), or an
+/// empty string when the verification packings are all fresh.
+std::string shared_packing(const std::vector<std::uint64_t>& fit_seeds,
+                           const std::vector<std::uint64_t>& verify_seeds, int discs_per_packing);
 
 /// Which runs a laboratory configuration is for.
 enum class ProbeKind {

@@ -82,7 +82,7 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test) {
                            " m); allowed: radius <= " + std::to_string(smallest / 8.0) + " m");
   }
   c.radius_ratio = s.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
-  c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, 1L << 40, 1));
+  c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, kMaxPackingSeed, 1));
   c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
   c.slit_fraction = s.number("slit_fraction", slit_fraction_range(), 0.0);
   c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);

@@ -15,6 +15,9 @@ namespace rockdem::calibrate {
 /// without cohesion, which no calibration or cut can use.
 inline io::Range slit_fraction_range() { return {0.0, 1.0, false, true}; }
 
+/// The largest packing seed any input accepts (`specimen.seed`, TARGET.yaml `seeds`, ...) [-].
+inline constexpr long kMaxPackingSeed = 1L << 40;
+
 enum class LabTest { kUcs, kBrazilian };
 
 struct MaterialConfig {

@@ -258,10 +258,17 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.tolerance.nu = tol.number("nu", Range::open(0.0, 0.5), 0.01);
   f.target.tolerance.sigma_c = tol.number("sigma_c", Range::open(0.0, 1.0), 0.03);
   f.target.tolerance.sigma_t = tol.number("sigma_t", Range::open(0.0, 1.0), 0.03);
-  for (long v : root.section("fitting").integer_list("seeds", 0, 1L << 40, {1, 2, 3}))
+  for (long v : root.section("fitting").integer_list("seeds", 0, kMaxPackingSeed, {1, 2, 3}))
     f.fit_seeds.push_back(static_cast<std::uint64_t>(v));
-  for (long v : root.section("verification").integer_list("seeds", 0, 1L << 40, {1001, 1002, 1003}))
+  for (long v :
+       root.section("verification").integer_list("seeds", 0, kMaxPackingSeed, {1001, 1002, 1003}))
     f.verify_seeds.push_back(static_cast<std::uint64_t>(v));
+  for (const char* section : {"fitting", "verification"})
+    for (std::uint64_t v : std::string(section) == "fitting" ? f.fit_seeds : f.verify_seeds)
+      if (disc_seed(v, s.discs_per_packing - 1) > static_cast<std::uint64_t>(kMaxPackingSeed))
+        root.section(section).fail("seeds", "seed " + std::to_string(v) +
+                                                " leaves its last disc's packing outside [0, " +
+                                                std::to_string(kMaxPackingSeed) + "]");
   return f;
 }
 

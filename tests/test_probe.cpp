@@ -44,6 +44,16 @@ TEST(Probe, DiscSeedsKeepTheFirstDiscOnThePackingAndTheOthersApart) {
   EXPECT_NE(calibrate::disc_seed(1, 1), 1001u);  // never a default verification seed
 }
 
+TEST(Probe, SharedPackingNamesAVerificationDiscThatIsAFittingPacking) {
+  EXPECT_EQ(calibrate::shared_packing({1, 2, 3}, {1001, 1002}, 6), "");
+  EXPECT_EQ(calibrate::shared_packing({1, 2}, {2}, 1),
+            "disc 0 of seed 2 is packing 2, also disc 0 of fitting seed 2");
+  // seed 5's second disc is the packing 1,000,000,005: fitting seed 1,000,000,005 itself.
+  EXPECT_EQ(calibrate::shared_packing({1'000'000'005}, {5}, 2),
+            "disc 1 of seed 5 is packing 1000000005, also disc 0 of fitting seed 1000000005");
+  EXPECT_EQ(calibrate::shared_packing({1'000'000'005}, {5}, 1), "");
+}
+
 TEST(Probe, SeveralDiscsAverageTheirTensileStrengthsAndLeaveTheUcsAlone) {
   const auto one = small_setup(1), three = small_setup(3);
   calibrate::Journal journal("");

@@ -86,6 +86,12 @@ TEST(Target, BadTargetsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(kGood + "discs_per_packing: 2.5\n").find("'discs_per_packing'"),
             std::string::npos);
+  EXPECT_NE(error_of(kGood + "discs_per_packing: 2\nseeds: [1000000005]\nverification_seeds: [5]\n")
+                .find("'verification_seeds' (line 6): disc 1 of seed 5 is packing 1000000005"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "discs_per_packing: 64\nseeds: [1099511627000]\n")
+                .find("'seeds' (line 5): seed 1099511627000 with discs_per_packing 64"),
+            std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);
   EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 2 MPa}\ndensity: 1\n")
