@@ -38,13 +38,21 @@ SAN_TEST_ENV := $(TEST_ENV) ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_s
 test: build
 	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
 
+# Left out of the sanitized pass only: four long runs of code that shorter tests already take
+# through the sanitizers (the shipped-params verification of granite and of the slit sandstone,
+# while the plain sandstone's stays; the full-size round-trip calibration, while Resume and
+# Unreachable run whole calibrations; the thread-count check, while BalancedRuns runs both
+# thread counts). Sanitized, they were a third of CI's time. They still run in `make test`.
+# SAN_SKIP= runs everything.
+SAN_SKIP ?= ShippedParams.ReproducesItsVerification/(granite|sandstone_slit)|Calibration.RoundTripRecoversPickedMicroParameters|Lab.SameSeedSameResultAnyThreadCount
+
 # The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # (a separate build folder); any report fails the test that triggered it.
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DROCKDEM_SANITIZE=ON -DROCKDEM_FUZZ=ON > /dev/null
 	cmake --build $(SAN_BUILD) -j $(JOBS)
-	cd $(SAN_BUILD) && $(SAN_TEST_ENV) ctest --output-on-failure -j $(JOBS)
+	cd $(SAN_BUILD) && $(SAN_TEST_ENV) ctest --output-on-failure -j $(JOBS) $(if $(SAN_SKIP),-E '$(SAN_SKIP)')
 
 # Bounded libFuzzer runs of the config, packing and STL readers (FUZZ_SECONDS each), from the
 # seeds in tests/fuzz/seeds; a crash leaves its input in $(SAN_BUILD)/fuzz-<target>-crash-*
