@@ -56,6 +56,17 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   return read_lab_config(io::ConfigNode(n, "<calibration>", ""), test);
 }
 
+std::string disc_packing_out_of_range(const std::vector<std::uint64_t>& seeds,
+                                      int discs_per_packing) {
+  const auto limit = static_cast<std::uint64_t>(kMaxPackingSeed);
+  for (std::uint64_t s : seeds)
+    if (const std::uint64_t last = disc_seed(s, discs_per_packing - 1); last > limit)
+      return "seed " + std::to_string(s) + " with discs_per_packing " +
+             std::to_string(discs_per_packing) + " gives disc packing " + std::to_string(last) +
+             ", outside [0, " + std::to_string(limit) + "]";
+  return "";
+}
+
 std::string shared_packing(const std::vector<std::uint64_t>& fit_seeds,
                            const std::vector<std::uint64_t>& verify_seeds, int discs_per_packing) {
   std::map<std::uint64_t, std::string> fitting;  // packing -> which fitting disc it is

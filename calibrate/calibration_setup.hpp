@@ -71,6 +71,12 @@ inline std::uint64_t disc_seed(std::uint64_t seed, int k) {
   return seed + static_cast<std::uint64_t>(k) * 1'000'000'000ULL;
 }
 
+/// A description of the first seed whose last disc's packing lies beyond kMaxPackingSeed
+/// ("seed 7 with discs_per_packing 2 gives disc packing ..., outside [0, ...]"), or an empty
+/// string when every disc of every seed is a valid packing seed.
+std::string disc_packing_out_of_range(const std::vector<std::uint64_t>& seeds,
+                                      int discs_per_packing);
+
 /// A description of the first packing that a verification seed's discs share with a fitting
 /// seed's discs ("disc 1 of seed 7 is packing ..., also disc 0 of fitting seed ..."), or an
 /// empty string when the verification packings are all fresh.

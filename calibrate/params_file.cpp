@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <utility>
 
 #include "calibrate/lab_report.hpp"
 #include "io/atomic_file.hpp"
@@ -263,12 +264,11 @@ ParamsFile read_params(const io::ConfigNode& root) {
   for (long v :
        root.section("verification").integer_list("seeds", 0, kMaxPackingSeed, {1001, 1002, 1003}))
     f.verify_seeds.push_back(static_cast<std::uint64_t>(v));
-  for (const char* section : {"fitting", "verification"})
-    for (std::uint64_t v : std::string(section) == "fitting" ? f.fit_seeds : f.verify_seeds)
-      if (disc_seed(v, s.discs_per_packing - 1) > static_cast<std::uint64_t>(kMaxPackingSeed))
-        root.section(section).fail("seeds", "seed " + std::to_string(v) +
-                                                " leaves its last disc's packing outside [0, " +
-                                                std::to_string(kMaxPackingSeed) + "]");
+  for (const auto& [section, seeds] :
+       {std::pair{"fitting", &f.fit_seeds}, std::pair{"verification", &f.verify_seeds}})
+    if (const std::string bad = disc_packing_out_of_range(*seeds, s.discs_per_packing);
+        !bad.empty())
+      root.section(section).fail("seeds", bad);
   return f;
 }
 

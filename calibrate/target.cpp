@@ -1,6 +1,6 @@
 #include "calibrate/target.hpp"
 
-#include <algorithm>
+#include <utility>
 
 #include "calibrate/calibration_setup.hpp"
 #include "calibrate/lab_config.hpp"
@@ -12,16 +12,11 @@ namespace {
 /// Every disc of a packing seed must itself be a valid packing seed (a verification writes
 /// each disc's config with its seed), and no verification disc may be a fitting packing.
 void check_disc_seeds(const io::ConfigNode& root, const CalibrationTarget& t) {
-  const int last = t.discs_per_packing - 1;
-  for (const char* key : {"seeds", "verification_seeds"}) {
-    const auto& seeds = std::string(key) == "seeds" ? t.seeds : t.verification_seeds;
-    for (std::uint64_t s : seeds)
-      if (disc_seed(s, last) > static_cast<std::uint64_t>(kMaxPackingSeed))
-        root.fail(key, "seed " + std::to_string(s) + " with discs_per_packing " +
-                           std::to_string(t.discs_per_packing) + " gives disc packing " +
-                           std::to_string(disc_seed(s, last)) + ", outside [0, " +
-                           std::to_string(kMaxPackingSeed) + "]");
-  }
+  for (const auto& [key, seeds] :
+       {std::pair{"seeds", &t.seeds}, std::pair{"verification_seeds", &t.verification_seeds}})
+    if (const std::string bad = disc_packing_out_of_range(*seeds, t.discs_per_packing);
+        !bad.empty())
+      root.fail(key, bad);
   const std::string shared = shared_packing(t.seeds, t.verification_seeds, t.discs_per_packing);
   if (!shared.empty())
     root.fail("verification_seeds", shared + "; verification needs fresh packings");
@@ -68,13 +63,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   for (long s : root.integer_list("seeds", 0, kMaxPackingSeed, {1, 2, 3}))
     t.seeds.push_back(static_cast<std::uint64_t>(s));
   t.verification_seeds.clear();
-  for (long s : root.integer_list("verification_seeds", 0, kMaxPackingSeed, {1001, 1002, 1003})) {
-    if (std::find(t.seeds.begin(), t.seeds.end(), static_cast<std::uint64_t>(s)) != t.seeds.end())
-      root.fail("verification_seeds",
-                "seed " + std::to_string(s) +
-                    " is also a fitting seed; verification needs fresh packings");
+  for (long s : root.integer_list("verification_seeds", 0, kMaxPackingSeed, {1001, 1002, 1003}))
     t.verification_seeds.push_back(static_cast<std::uint64_t>(s));
-  }
   check_disc_seeds(root, t);
   return t;
 }

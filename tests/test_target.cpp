@@ -86,6 +86,9 @@ TEST(Target, BadTargetsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(kGood + "discs_per_packing: 2.5\n").find("'discs_per_packing'"),
             std::string::npos);
+  EXPECT_NE(error_of(kGood + "seeds: [1, 2]\nverification_seeds: [1001, 2]\n")
+                .find("'verification_seeds' (line 5): disc 0 of seed 2 is packing 2"),
+            std::string::npos);
   EXPECT_NE(error_of(kGood + "discs_per_packing: 2\nseeds: [1000000005]\nverification_seeds: [5]\n")
                 .find("'verification_seeds' (line 6): disc 1 of seed 5 is packing 1000000005"),
             std::string::npos);
