@@ -10,6 +10,7 @@
 #include "kernel/law_bond_brittle_lanes.hpp"
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/neighbor_list.hpp"
+#include "kernel/pair_draw.hpp"
 #include "kernel/sphere_mesh_contact.hpp"
 #include "kernel/time_step.hpp"
 
@@ -69,22 +70,6 @@ void Simulation::add_bond(int i, int j) {
   bond_gather_dirty_ = true;
   needs_rebuild_ = true;
 }
-
-namespace {
-
-// splitmix64 of the seed and the pair: portable, and independent of the bond order.
-double pair_uniform(std::uint64_t seed, int i, int j) {
-  std::uint64_t z = seed ^ (static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
-  for (int round = 0; round < 2; ++round) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-  }
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
-
-}  // namespace
 
 void Simulation::release_bond(std::size_t b) {
   bond_intact_[b] = 0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "kernel/pair_draw.hpp"
 #include "kernel/simulation.hpp"
 
 using namespace rockdem::kernel;
@@ -115,4 +116,26 @@ TEST(SlitInterface, FractionEndsAndBadFractions) {
   EXPECT_EQ(a.intact_bond_count(), 0);
   EXPECT_THROW(a.slit_bonds(-0.1, 1), std::invalid_argument);
   EXPECT_THROW(a.slit_bonds(std::nan(""), 1), std::invalid_argument);
+}
+
+// The draw of seed s on pair (i, j) must not be the draw of a nearby seed on a relabelled pair:
+// the old seeding (raw seed XOR-ed into the pair key) failed this with correlation 1.
+TEST(PairDraw, NearbySeedsDrawIndependentlyOnRelabelledPairs) {
+  constexpr int kSide = 100;  // 10,000 pairs: the sample correlation's standard error is 0.01
+  for (std::uint64_t d = 1; d < 16; ++d) {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (int i = 0; i < kSide; ++i)
+      for (int j = 0; j < kSide; ++j) {
+        const double x = pair_uniform(7, i, j);
+        const double y = pair_uniform(7 ^ d, i, j ^ static_cast<int>(d));
+        sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+      }
+    const double n = kSide * kSide;
+    const double cov = sxy / n - sx * sy / (n * n);
+    const double corr =
+        cov / std::sqrt((sxx / n - sx * sx / (n * n)) * (syy / n - sy * sy / (n * n)));
+    EXPECT_LT(std::abs(corr), 0.05) << "seed offset " << d;
+    // Uniform on [0, 1): mean 1/2 with standard error sqrt(1/12 / n) = 0.0029.
+    EXPECT_NEAR(sx / n, 0.5, 0.012) << "seed offset " << d;
+  }
 }
