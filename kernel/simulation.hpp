@@ -61,8 +61,9 @@ struct PairArrays {
 
 /// Bumped whenever a kernel change alters simulated results (not just their speed), so that
 /// journaled runs of an older kernel are simulated again rather than reused. 2: local damping
-/// takes the velocity at t and the critical step includes it.
-inline constexpr int kResultsRevision = 2;
+/// takes the velocity at t and the critical step includes it. 3: the slit-pair draw mixes the
+/// seed first (kernel/pair_draw.hpp), so every slit packing changed; plain-model runs did not.
+inline constexpr int kResultsRevision = 3;
 
 /// Wall time spent in each pass of step() since the start [s]; what `rockdem bench` reports.
 struct PassSeconds {
