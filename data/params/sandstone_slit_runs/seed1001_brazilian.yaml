@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 12728424.79  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.2486285179  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.8  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.7567567568  # share within R/2; uniform = 0.25
-peak_force: 24992.20364  # N
-peak_strain: 0.006723535393
+sigma_t: 12540626.15  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.3213637495  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.8571428571  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.4468085106  # share within R/2; uniform = 0.25
+peak_force: 24623.46187  # N
+peak_strain: 0.009915988767
 particles: 1204
 bonds: 6753
-slit_bonds: 4732
-coordination_number: 3.357142857
-broken_bonds: {tensile: 289, shear: 25}
-steps: 33367
-dt: 1.871248968e-07  # s
-dt_critical: 2.07916552e-07  # s
-wall_seconds: 7.371741595
-setup_seconds: 0.005760124
-particle_steps_per_second: 5449711.914
-neighbour_rebuilds: 96
+slit_bonds: 4789
+coordination_number: 3.262458472
+broken_bonds: {tensile: 217, shear: 17}
+steps: 28561
+dt: 1.934243569e-07  # s
+dt_critical: 2.149159521e-07  # s
+wall_seconds: 7.323729677
+setup_seconds: 0.003517342
+particle_steps_per_second: 4695345.885
+neighbour_rebuilds: 42
 stop_reason: post_peak
-energy: {boundary_work: 11.34556362, initial: 1.349617446e-29, kinetic: 0.04950786063, bonds: 0.8631100687, contacts: 3.464243, damping: 2.487139707, friction: 3.992347553, broken_bonds: 0.4746421362, balance_error: -0.001284492565}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 9.001307513, initial: 1.352401126e-29, kinetic: 0.006161601976, bonds: 0.7059011305, contacts: 2.921706997, damping: 1.582736878, friction: 3.433481522, broken_bonds: 0.3411333777, balance_error: -0.001131614037}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,11 +32,11 @@ specimen:
   porosity: 0.3860261053
   mean_overlap: 0.009470145473
   max_overlap: 0.04451612685
-  residual_stress: 50417845.56  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 50521835.87  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 1.595162864  # 1/s
+strain_rate: 1.563737826  # 1/s
 files:
   curve_csv: seed1001_brazilian_curve.csv
   curve_png: seed1001_brazilian_curve.png
@@ -44,8 +44,8 @@ files:
   breaks_png: seed1001_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 0c8be11-dirty
-  date: 2026-12-19T04:28:46Z
+  commit: 674517f-dirty
+  date: 2026-12-20T17:14:40Z
   command: ""
   inputs:
     {}

@@ -1,27 +1,27 @@
 test: ucs
 config: <calibration>
-E: 1.85627247e+10  # Pa, gauge strain
-nu: 0.2356194159
-sigma_c: 130290507.3  # Pa
-E_platen: 1.592982483e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 43}
-peak_force: 255824.8129  # N
-peak_strain: 0.009369047412
+E: 1.872958706e+10  # Pa, gauge strain
+nu: 0.2333480972
+sigma_c: 130777731  # Pa
+E_platen: 1.606857983e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 33}
+peak_force: 256781.4743  # N
+peak_strain: 0.009187310891
 particles: 4828
 bonds: 28520
-slit_bonds: 20035
-coordination_number: 3.514913007
-broken_bonds: {tensile: 2445, shear: 780}
-steps: 49687
-dt: 1.851746929e-07  # s
-dt_critical: 2.057496587e-07  # s
-wall_seconds: 64.32231862
-setup_seconds: 1.85495677
-particle_steps_per_second: 3729480.546
-neighbour_rebuilds: 201
+slit_bonds: 20144
+coordination_number: 3.469759735
+broken_bonds: {tensile: 2341, shear: 694}
+steps: 48787
+dt: 1.843536456e-07  # s
+dt_critical: 2.04837384e-07  # s
+wall_seconds: 74.38149187
+setup_seconds: 0.017370255
+particle_steps_per_second: 3166696.85
+neighbour_rebuilds: 392
 stop_reason: post_peak
-energy: {boundary_work: 149.0311182, initial: 0, kinetic: 0.112881484, bonds: 16.12023926, contacts: 60.511291, damping: 16.45879687, friction: 48.41935556, broken_bonds: 7.260665044, balance_error: -0.0009923364865}  # J; balance_error: (sum - work) / work
-escaped_particles: 0  # fragments frozen after leaving the domain
+energy: {boundary_work: 147.4152119, initial: 0, kinetic: 0.1280528781, bonds: 16.08179169, contacts: 61.43774104, damping: 15.72742466, friction: 47.17892352, broken_bonds: 6.719730811, balance_error: -0.0009385166629}  # J; balance_error: (sum - work) / work
+escaped_particles: 1  # fragments frozen after leaving the domain
 threads: 1
 specimen:
   shape: cylinder
@@ -33,19 +33,19 @@ specimen:
   porosity: 0.3894006318
   mean_overlap: 0.001173937464
   max_overlap: 0.00669470127
-  residual_stress: 5791299.676  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 1.846647009
-  from_cache: false
+  residual_stress: 5803244.634  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.7975814321  # 1/s
+strain_rate: 0.7818689128  # 1/s
 files:
   curve_csv: seed1002_ucs_curve.csv
   curve_png: seed1002_ucs_curve.png
   breaks_csv: seed1002_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 0c8be11-dirty
-  date: 2026-12-19T04:28:37Z
+  commit: 674517f-dirty
+  date: 2026-12-20T17:14:25Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 10922145.08  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.2981032198  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 1  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.9411764706  # share within R/2; uniform = 0.25
-peak_force: 21445.58171  # N
-peak_strain: 0.005424542112
+sigma_t: 10995504.48  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.3642525638  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.6  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.6785714286  # share within R/2; uniform = 0.25
+peak_force: 21589.62255  # N
+peak_strain: 0.005649141727
 particles: 1204
 bonds: 6751
 slit_bonds: 4710
 coordination_number: 3.390365449
-broken_bonds: {tensile: 267, shear: 23}
-steps: 30619
-dt: 1.91371601e-07  # s
-dt_critical: 2.126351122e-07  # s
-wall_seconds: 7.155313924
-setup_seconds: 0.633772148
-particle_steps_per_second: 5152153.545
-neighbour_rebuilds: 109
+broken_bonds: {tensile: 229, shear: 12}
+steps: 22992
+dt: 1.905230772e-07  # s
+dt_critical: 2.11692308e-07  # s
+wall_seconds: 5.775280073
+setup_seconds: 0.628997349
+particle_steps_per_second: 4793251.176
+neighbour_rebuilds: 8
 stop_reason: post_peak
-energy: {boundary_work: 9.478204575, initial: 5.398469785e-29, kinetic: 0.05070150605, bonds: 0.7548608275, contacts: 2.756124115, damping: 1.974847481, friction: 3.523582561, broken_bonds: 0.4068590351, balance_error: -0.001184723284}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 7.356842665, initial: 5.409604505e-29, kinetic: 0.002832793115, bonds: 0.6528411889, contacts: 2.228023361, damping: 1.585883634, friction: 2.700286269, broken_bonds: 0.318681538, balance_error: 0.01790253311}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,11 +32,11 @@ specimen:
   porosity: 0.3938474872
   mean_overlap: 0.006849583576
   max_overlap: 0.03303617497
-  residual_stress: 34602248.29  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.631118395
+  residual_stress: 34673617.83  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0.625766073
   from_cache: false
 damping: {local: 0.7, viscous: 0}
-strain_rate: 1.595162864  # 1/s
+strain_rate: 1.563737826  # 1/s
 files:
   curve_csv: seed1006_brazilian_curve.csv
   curve_png: seed1006_brazilian_curve.png
@@ -44,8 +44,8 @@ files:
   breaks_png: seed1006_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 0c8be11-dirty
-  date: 2026-12-19T04:32:31Z
+  commit: 674517f-dirty
+  date: 2026-12-20T17:18:52Z
   command: ""
   inputs:
     {}
