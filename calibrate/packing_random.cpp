@@ -5,6 +5,7 @@
 
 #include "calibrate/packing.hpp"
 #include "kernel/neighbor_list.hpp"
+#include "kernel/splitmix64.hpp"
 
 namespace rockdem::calibrate {
 
@@ -91,15 +92,13 @@ Vec3 Container::point_inside(const Vec3& u, double r) const {
 
 namespace {
 
-// splitmix64: a small, portable generator, so a seed gives the same packing everywhere.
+// The splitmix64 sequence: the mixer applied to a counter that steps by its own increment.
 struct Random {
   std::uint64_t state;
   double uniform() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
+    const double u = kernel::unit_interval(kernel::splitmix64(state));
+    state += 0x9e3779b97f4a7c15ULL;
+    return u;
   }
 };
 

@@ -135,7 +135,8 @@ TEST(PairDraw, NearbySeedsDrawIndependentlyOnRelabelledPairs) {
     const double corr =
         cov / std::sqrt((sxx / n - sx * sx / (n * n)) * (syy / n - sy * sy / (n * n)));
     EXPECT_LT(std::abs(corr), 0.05) << "seed offset " << d;
-    // Uniform on [0, 1): mean 1/2 with standard error sqrt(1/12 / n) = 0.0029.
-    EXPECT_NEAR(sx / n, 0.5, 0.012) << "seed offset " << d;
+    // Uniform on [0, 1): mean 1/2 with standard error sqrt(1/12 / n) = 0.0029 (x is seed 7's
+    // draw every time; y is each nearby seed's).
+    EXPECT_NEAR(sy / n, 0.5, 0.012) << "seed offset " << d;
   }
 }
