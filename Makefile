@@ -44,7 +44,7 @@ test: build
 # Unreachable run whole calibrations; the thread-count check, while BalancedRuns runs both
 # thread counts). Sanitized, they were a third of CI's time. They still run in `make test`.
 # SAN_SKIP= runs everything.
-SAN_SKIP ?= ShippedParams.ReproducesItsVerification/(granite|sandstone_slit)|Calibration.RoundTripRecoversPickedMicroParameters|Lab.SameSeedSameResultAnyThreadCount
+SAN_SKIP ?= ShippedParams.ReproducesItsVerification/(granite|sandstone_slit)|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount
 
 # The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # (a separate build folder); any report fails the test that triggered it.

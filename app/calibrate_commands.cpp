@@ -37,6 +37,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.rolling_friction = t.rolling_friction;
   s.discs_per_packing = t.discs_per_packing;
   o.fit_seeds = t.seeds;
+  o.screening_packings = t.screening_packings;
   o.verify_seeds = t.verification_seeds;
   return o;
 }

@@ -227,10 +227,17 @@ class Driver {
 
  private:
   std::vector<ProbeResult> probe(const MicroParameters& m, ProbeKind kind, int round);
+  // screen: on the screening packings only (CalibrationOptions::screening_packings).
   std::vector<std::vector<ProbeResult>> probe_all(const std::vector<MicroParameters>& points,
-                                                  ProbeKind kind, int round);
+                                                  ProbeKind kind, int round, bool screen);
   void record_probe(const MicroParameters& m, ProbeKind kind, int round,
                     const std::vector<ProbeResult>& runs);
+  std::size_t screening_count() const {
+    const auto all = opt_.fit_seeds.size(), n = static_cast<std::size_t>(opt_.screening_packings);
+    return n > 0 && n < all ? n : all;
+  }
+  bool screening() const { return screening_count() < opt_.fit_seeds.size(); }
+  DimensionlessMacro screening_correction() const;
   MicroParameters micro_at(const DimensionlessMicro& p, double k_n, double rho) const {
     const double r2 = opt_.setup.radius * opt_.setup.radius;
     return {k_n, p.stiffness_ratio * k_n, rho * r2, p.strength_ratio * rho * r2, p.friction};
@@ -262,8 +269,13 @@ class Driver {
   const CalibrationOptions& opt_;
   Journal& journal_;
   CalibrationOutcome o_;
-  std::vector<std::pair<double, ProbeResult>> full_runs_;  // s and result, for the corrections
-  std::vector<ProbeResult> final_runs_;                    // strength probes at o_.point
+  struct FullRun {
+    double s;
+    ProbeResult result;
+    bool every_packing;  // of a probe on all fitting packings, not only the screening ones
+  };
+  std::vector<FullRun> full_runs_;       // strength probes' runs, for the corrections
+  std::vector<ProbeResult> final_runs_;  // strength probes at o_.point
   double final_k_n_ = 0, final_rho_ = 0;
   double final_scale_c_ = 1, final_scale_t_ = 1;  // stretch corrections of the final probe
 
@@ -285,14 +297,16 @@ class Driver {
 };
 
 std::vector<ProbeResult> Driver::probe(const MicroParameters& m, ProbeKind kind, int round) {
-  return probe_all({m}, kind, round).front();
+  return probe_all({m}, kind, round, false).front();
 }
 
 // Every (point, packing) pair of the batch goes into one balanced set of runs, so that a batch
 // of several points leaves no thread idle between points; the bookkeeping stays in point order.
 std::vector<std::vector<ProbeResult>> Driver::probe_all(const std::vector<MicroParameters>& points,
-                                                        ProbeKind kind, int round) {
-  const auto& seeds = opt_.fit_seeds;
+                                                        ProbeKind kind, int round, bool screen) {
+  const std::vector<std::uint64_t> seeds(
+      opt_.fit_seeds.begin(),
+      opt_.fit_seeds.begin() + (screen ? screening_count() : opt_.fit_seeds.size()));
   std::vector<std::vector<ProbeResult>> runs(points.size(), std::vector<ProbeResult>(seeds.size()));
   run_balanced(points.size() * seeds.size(), [&](std::size_t job) {
     const std::size_t j = job / seeds.size(), i = job % seeds.size();
@@ -315,30 +329,59 @@ std::vector<std::vector<ProbeResult>> Driver::probe_all(const std::vector<MicroP
 void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
                           const std::vector<ProbeResult>& runs) {
   const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
+  const bool every_packing = runs.size() == opt_.fit_seeds.size();
   for (const auto& r : runs) {
     o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : opt_.setup.tests_per_full_run();
     o_.simulated_tests += r.dem_runs;
     o_.journaled += r.from_journal ? 1 : 0;
     o_.dem_seconds += r.seconds;
     (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
-    if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r});
+    if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r, every_packing});
   }
-  o_.probes.push_back({kind, p, mean_of(runs), round, m.R_n / (m.k_n * opt_.setup.radius)});
+  DimensionlessMacro screening_mean;
+  if (every_packing && screening())
+    screening_mean = mean_of({runs.begin(), runs.begin() + screening_count()});
+  o_.probes.push_back({kind, p, mean_of(runs), round, m.R_n / (m.k_n * opt_.setup.radius),
+                       static_cast<int>(runs.size()), screening_mean});
+}
+
+// The screening packings' draw, measured in pairs: over the strength probes that ran on every
+// fitting packing, the ratio of the all-packing means of each strength to the screening
+// packings' means. Packing-to-packing scatter is mostly a property of the packing, so the
+// ratio carries over to the screening probes nearby. 1 until such a probe exists.
+DimensionlessMacro Driver::screening_correction() const {
+  double all_c = 0, screen_c = 0, all_t = 0, screen_t = 0;
+  for (const auto& p : o_.probes) {
+    if (p.kind != ProbeKind::kStrength || p.screening_mean.compressive == 0.0) continue;
+    all_c += p.mean.compressive;
+    screen_c += p.screening_mean.compressive;
+    all_t += p.mean.tensile;
+    screen_t += p.screening_mean.tensile;
+  }
+  if (screen_c == 0.0 || screen_t == 0.0) return {1, 0, 1, 1};
+  return {1, 0, all_c / screen_c, all_t / screen_t};
 }
 
 void Driver::refit() {
-  const double n = static_cast<double>(opt_.fit_seeds.size());
+  const DimensionlessMacro draw = screening_correction();
+  o_.screening_factor_c = draw.compressive;
+  o_.screening_factor_t = draw.tensile;
   std::vector<CurvePoint> nu, modulus, compressive, tensile;
   for (const auto& p : o_.probes) {
     const double s = p.point.stiffness_ratio, q = p.point.strength_ratio;
+    const double n = static_cast<double>(p.packings);
     // Weights: typical packing-to-packing scatter of each response, over sqrt(packings).
     if (p.kind == ProbeKind::kElastic) {
+      // The screening set's draw in E and nu is corrected below, with the full tests'.
       nu.push_back({s, p.mean.poisson, std::sqrt(n) / 0.005});
       modulus.push_back({s, p.mean.modulus, std::sqrt(n) / (0.02 * p.mean.modulus)});
     } else {
       const double z = std::log(p.stretch / o_.stretch_reference);
-      compressive.push_back({q, p.mean.compressive, std::sqrt(n) / (0.04 * p.mean.compressive), z});
-      tensile.push_back({q, p.mean.tensile, std::sqrt(n) / (0.05 * p.mean.tensile), z});
+      const bool screened = p.packings < static_cast<int>(opt_.fit_seeds.size());
+      const double c = p.mean.compressive * (screened ? draw.compressive : 1.0);
+      const double t = p.mean.tensile * (screened ? draw.tensile : 1.0);
+      compressive.push_back({q, c, std::sqrt(n) / (0.04 * c), z});
+      tensile.push_back({q, t, std::sqrt(n) / (0.05 * t), z});
     }
   }
   o_.poisson.fit(nu);
@@ -347,14 +390,21 @@ void Driver::refit() {
   o_.tensile.fit(tensile);
   // Full tests fit E and nu on a window of a failing test; the elastic curves are corrected
   // to them (mean offset of nu, mean factor of E), since those tests are what users run.
-  if (!full_runs_.empty()) {
-    double offset = 0.0, factor = 0.0;
-    for (const auto& [s, r] : full_runs_) {
-      offset += r.response.poisson - o_.poisson(s);
-      factor += r.response.modulus / o_.modulus(s);
-    }
-    o_.poisson_offset = offset / full_runs_.size();
-    o_.modulus_factor = factor / full_runs_.size();
+  // Once a probe has run on every fitting packing, only such probes count: their offset from
+  // curves fitted on the screening packings then holds the screening set's draw as well.
+  const bool any_everywhere = std::any_of(full_runs_.begin(), full_runs_.end(),
+                                          [](const FullRun& f) { return f.every_packing; });
+  double offset = 0.0, factor = 0.0;
+  int counted = 0;
+  for (const auto& f : full_runs_) {
+    if (any_everywhere && !f.every_packing) continue;
+    offset += f.result.response.poisson - o_.poisson(f.s);
+    factor += f.result.response.modulus / o_.modulus(f.s);
+    ++counted;
+  }
+  if (counted > 0) {
+    o_.poisson_offset = offset / counted;
+    o_.modulus_factor = factor / counted;
   }
 }
 
@@ -365,11 +415,11 @@ void Driver::elastic_phase() {
   o_.stretch_reference = 4.0 * g_.sigma_t / g_.E;
   std::vector<MicroParameters> spread;
   for (double s : {0.05, 0.2, 0.8}) spread.push_back(first_guess({s, 1.0, g_.friction}));
-  probe_all(spread, ProbeKind::kElastic, 0);
+  probe_all(spread, ProbeKind::kElastic, 0, true);
   refit();
   for (int round = 1; round <= opt_.max_elastic_rounds; ++round) {
     const Proposal p = propose(o_, g_, opt_, false);
-    const auto runs = probe(first_guess(p.point), ProbeKind::kElastic, round);
+    const auto runs = probe_all({first_guess(p.point)}, ProbeKind::kElastic, round, true).front();
     refit();
     o_.point = p.point;
     const double miss = std::abs(mean_of(runs).poisson - g_.nu) / g_.tolerance.nu;
@@ -384,7 +434,7 @@ bool Driver::strength_phase() {
   const double s = o_.point.stiffness_ratio;
   std::vector<MicroParameters> spread;
   for (double q : {1.0, 3.0}) spread.push_back(first_guess({s, q, g_.friction}));
-  probe_all(spread, ProbeKind::kStrength, 0);
+  probe_all(spread, ProbeKind::kStrength, 0, true);
   refit();
   double best = 1e300;
   const double r = opt_.setup.radius;
@@ -472,7 +522,7 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
         "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
         "data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts "
-        "at 7-10x the plain model's force, set by the rolling resistance, docs/cutting.md, "
+        "at 6-10x the plain model's force, set by the rolling resistance, docs/cutting.md, "
         "\"Stop 26\")";
   describe_strength_ratio_family();
 }

@@ -29,6 +29,11 @@ struct CalibrationOptions {
   CalibrationSetup setup;
   std::vector<std::uint64_t> fit_seeds{1, 2, 3};
   std::vector<std::uint64_t> verify_seeds{1001, 1002, 1003};
+  /// The first N of fit_seeds, on which the elastic search and the two initial strength probes
+  /// run; every strength round's proposal runs on all of fit_seeds, and its means over the
+  /// screening packings against all of them correct the screening probes for the packing
+  /// draw. 0 or fit_seeds.size(): no screening, every probe on every fitting packing [-].
+  int screening_packings = 0;
   double stiffness_ratio_min = 0.02, stiffness_ratio_max = 1.0;  ///< bounds of s [-]
   /// Bounds of q = R_T/R_n [-]. Below 1 the strengths are steep in q and scatter more from
   /// packing to packing: a fit there (q = 0.28 in the round trip) met the fitting packings
@@ -57,6 +62,10 @@ struct ProbeRecord {
   DimensionlessMacro mean;
   int round;
   double stretch;  ///< breaking stretch R_n / (k_n r) the probe ran at [-]
+  int packings;    ///< fitting packings the probe ran on
+  /// A strength probe on every fitting packing, when screening: its mean over the screening
+  /// packings alone (the paired estimate of the screening set's draw).
+  DimensionlessMacro screening_mean;
 };
 
 enum class CalibrationStatus { kCalibrated, kUnreachable, kUnverified };
@@ -93,6 +102,9 @@ struct CalibrationOutcome {
   double stretch = 0;            ///< R_n / (k_n r) of the result [-]
   double poisson_offset = 0;     ///< nu of full tests minus the elastic curve [-]
   double modulus_factor = 1;     ///< E of full tests over the elastic curve [-]
+  /// Screening: all-packing over screening-packing means of sigma_c and sigma_t, applied to
+  /// the screening strength probes (CalibrationOptions::screening_packings) [-].
+  double screening_factor_c = 1, screening_factor_t = 1;
   int elastic_runs = 0, strength_runs = 0, verify_runs = 0;  ///< UCS+Brazilian pairs count 1
   int laboratory_tests = 0;  ///< DEM tests the calibration used (journaled ones included)
   int simulated_tests = 0;   ///< of those, simulated in this invocation

@@ -141,14 +141,23 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
         "the full tests' values are offset from them by "
      << line("Δν = %+.4f and a factor %.4f on E", o.poisson_offset, o.modulus_factor)
      << ". Strength probes (UCS and Brazilian to just past the peak) give the strengths "
-        "against R_T/R_n.\n\n";
+        "against R_T/R_n.";
+  const int all = static_cast<int>(opt.fit_seeds.size());
+  if (opt.screening_packings > 0 && opt.screening_packings < all)
+    md << line(
+        " The elastic probes and the first two strength probes ran on the first %d of the %d "
+        "fitting packings (screening); every later strength probe ran on all %d, and the "
+        "screening probes' strengths are scaled by the all-packing over screening-packing "
+        "ratio those probes measured: %.4f for σc, %.4f for σt.",
+        opt.screening_packings, all, all, o.screening_factor_c, o.screening_factor_t);
+  md << "\n\n";
   md << "| ![ν](" << png("poisson") << ") | ![E](" << png("modulus") << ") |\n| --- | --- |\n";
   md << "| ![σc](" << png("compressive") << ") | ![σt](" << png("tensile") << ") |\n\n";
-  md << "| probe | round | k_T/k_n | R_T/R_n | E r/k_n | ν | σc r²/R_n | σt r²/R_n |\n";
-  md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  md << "| probe | round | packings | k_T/k_n | R_T/R_n | E r/k_n | ν | σc r²/R_n | σt r²/R_n |\n";
+  md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& p : o.probes)
-    md << line("| %s | %d | %.4f | %.3f | %.4f | %.4f | %s | %s |\n",
-               p.kind == ProbeKind::kElastic ? "elastic" : "strength", p.round,
+    md << line("| %s | %d | %d | %.4f | %.3f | %.4f | %.4f | %s | %s |\n",
+               p.kind == ProbeKind::kElastic ? "elastic" : "strength", p.round, p.packings,
                p.point.stiffness_ratio, p.point.strength_ratio, p.mean.modulus, p.mean.poisson,
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.compressive).c_str(),
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.tensile).c_str());

@@ -143,6 +143,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     << YAML::Comment("verified means against targets; relative, nu absolute");
   y << YAML::Key << "fitting" << YAML::Value << YAML::BeginMap;
   emit_seeds(y, "seeds", o.fit_seeds);
+  if (o.screening_packings > 0 && o.screening_packings < static_cast<int>(o.fit_seeds.size()))
+    y << YAML::Key << "screening_packings" << YAML::Value << o.screening_packings
+      << YAML::Comment("the first of the seeds; elastic search and first strength probes");
   emit_achieved(y, "achieved", c.fitted);
   y << YAML::EndMap;
   y << YAML::Key << "verification" << YAML::Value << YAML::BeginMap;

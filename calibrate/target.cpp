@@ -29,7 +29,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
                    "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
-                   "strength_ratio", "tolerance", "seeds", "verification_seeds"});
+                   "strength_ratio", "tolerance", "seeds", "screening_packings",
+                   "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -65,6 +66,9 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.verification_seeds.clear();
   for (long s : root.integer_list("verification_seeds", 0, kMaxPackingSeed, {1001, 1002, 1003}))
     t.verification_seeds.push_back(static_cast<std::uint64_t>(s));
+  if (root.has("screening_packings"))
+    t.screening_packings = static_cast<int>(
+        root.integer("screening_packings", 1, static_cast<long>(t.seeds.size()), 0));
   check_disc_seeds(root, t);
   return t;
 }

@@ -44,6 +44,9 @@ struct CalibrationTarget {
   double strength_ratio = 0;
   TargetTolerance tolerance;
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
+  /// The first N of `seeds`, in [1, number of seeds]: the elastic search and the two initial
+  /// strength probes run on these only (CalibrationOptions::screening_packings); 0: all.
+  int screening_packings = 0;
   /// Fresh packings the result is verified on (never one of `seeds`).
   std::vector<std::uint64_t> verification_seeds{1001, 1002, 1003};
 };

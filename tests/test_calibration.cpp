@@ -117,6 +117,64 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   EXPECT_EQ(again.verified.sigma_t.mean, out.verified.sigma_t.mean);
 }
 
+// Screening: the elastic search and the two initial strength probes run on the first of two
+// fitting packings, the strength rounds on both. The pick is recovered as without screening,
+// the probes ran where they should, and the screening packing's draw was measured in pairs
+// (packing 7 alone differs from the mean of 7 and 9) and applied. Same small specimens and
+// rate as the round trip; truth and verification on the fitting packings, as there.
+TEST(Calibration, ScreeningOnOnePackingRecoversPickedMicroParameters) {
+  CalibrationOptions options = small_calibration(10, 7);
+  options.fit_seeds = {7, 9};
+  options.verify_seeds = {7, 9};
+  options.screening_packings = 1;
+  CalibrationSetup& s = options.setup;
+  s.dimensionless_rate = 4e-3;
+  const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
+  const auto dir = ts::scratch("screening");
+  Journal journal((dir / "params.yaml.journal").string());
+  const Achieved truth = verify(s, picked, {7, 9}, journal, nullptr, nullptr, {});
+  CalibrationTarget target;
+  target.rock = "screening";
+  target.E = truth.E.mean;
+  target.nu = truth.nu.mean;
+  target.sigma_c = truth.sigma_c.mean;
+  target.sigma_t = truth.sigma_t.mean;
+  target.density = s.density;
+  target.friction = picked.friction;
+  target.strength_ratio = 1.0;
+  const CalibrationOutcome out = calibrate(target, options, journal);
+  EXPECT_EQ(out.status, CalibrationStatus::kCalibrated);
+  EXPECT_NEAR(out.error_E, 0.0, target.tolerance.E);
+  EXPECT_NEAR(out.error_nu, 0.0, target.tolerance.nu);
+  EXPECT_NEAR(out.error_sigma_c, 0.0, target.tolerance.sigma_c);
+  EXPECT_NEAR(out.error_sigma_t, 0.0, target.tolerance.sigma_t);
+  EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
+  EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
+  EXPECT_NEAR(out.micro.R_n / picked.R_n, 1.0, 0.1);
+  int elastic = 0, screened_strength = 0, full_strength = 0;
+  for (const auto& p : out.probes) {
+    if (p.kind == ProbeKind::kElastic) {
+      EXPECT_EQ(p.packings, 1);
+      ++elastic;
+    } else if (p.round == 0) {
+      EXPECT_EQ(p.packings, 1);
+      ++screened_strength;
+    } else {
+      EXPECT_EQ(p.packings, 2);
+      ++full_strength;
+    }
+  }
+  EXPECT_EQ(out.elastic_runs, elastic);
+  EXPECT_EQ(screened_strength, 2);
+  EXPECT_GE(full_strength, 1);
+  EXPECT_EQ(out.strength_runs, screened_strength + 2 * full_strength);
+  EXPECT_EQ(out.fitted.sigma_c.n, 2);  // the result's own probe ran on both packings
+  EXPECT_NE(out.screening_factor_c, 1.0);
+  EXPECT_NEAR(out.screening_factor_c, 1.0, 0.2);
+  EXPECT_NE(out.screening_factor_t, 1.0);
+  EXPECT_NEAR(out.screening_factor_t, 1.0, 0.2);
+}
+
 // An unreachable target (the sandstone's sigma_c/sigma_t = 10.6; the plain model gives ~5):
 // the closest point, the unmet strength ratio and the range of R_T/R_n the targets leave
 // open; then the same target with R_T/R_n fixed by the target file, which every strength

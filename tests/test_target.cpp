@@ -52,6 +52,8 @@ TEST(Target, OptionalKeys) {
   EXPECT_DOUBLE_EQ(slit.rolling_friction, 1.0);
   EXPECT_EQ(t.discs_per_packing, 1);
   EXPECT_EQ(read(kGood + "discs_per_packing: 4\n").discs_per_packing, 4);
+  EXPECT_EQ(t.screening_packings, 0);
+  EXPECT_EQ(read(kGood + "seeds: [4, 5, 6]\nscreening_packings: 2\n").screening_packings, 2);
 }
 
 TEST(Target, ReadsTheShippedSlitSandstone) {
@@ -94,6 +96,10 @@ TEST(Target, BadTargetsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(kGood + "discs_per_packing: 64\nseeds: [1099511627000]\n")
                 .find("'seeds' (line 5): seed 1099511627000 with discs_per_packing 64"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "seeds: [4, 5]\nscreening_packings: 3\n").find("'screening_packings'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "screening_packings: 0\n").find("'screening_packings'"),
             std::string::npos);
   EXPECT_NE(error_of(kGood + "tolerence: {E: 1 %}\n").find("did you mean 'tolerance'"),
             std::string::npos);

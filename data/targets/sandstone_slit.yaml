@@ -15,5 +15,10 @@ friction: 1.0          # Coulomb coefficient of slit and broken pairs
 rolling_friction: 1.0  # their rolling resistance (material.rolling_friction)
 discs_per_packing: 6   # Brazilian discs per packing seed; sigma_t is their mean
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]
+# The elastic search and the two initial strength probes run on packings 1-4 only: nu and
+# E r/k_n scatter by 0.005 and 1.3 % per packing, and those strength probes only set the
+# curves' slopes. Every strength round runs on all sixteen, and its means on 1-4 against all
+# sixteen correct the screening probes for the draw of packings 1-4.
+screening_packings: 4
 verification_seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008,
                      1009, 1010, 1011, 1012, 1013, 1014, 1015, 1016]

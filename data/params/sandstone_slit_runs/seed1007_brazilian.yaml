@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 12104259.72  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.2594741665  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.875  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.421686747  # share within R/2; uniform = 0.25
-peak_force: 23766.65839  # N
-peak_strain: 0.009817282611
+sigma_t: 12961046.17  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.2933512994  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.8095238095  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.4380952381  # share within R/2; uniform = 0.25
+peak_force: 25448.95465  # N
+peak_strain: 0.01107124137
 particles: 1204
 bonds: 6739
 slit_bonds: 4726
 coordination_number: 3.343853821
-broken_bonds: {tensile: 306, shear: 19}
-steps: 34766
-dt: 1.877084957e-07  # s
-dt_critical: 2.085649952e-07  # s
-wall_seconds: 8.738259813
-setup_seconds: 0.632971481
-particle_steps_per_second: 4790228.821
-neighbour_rebuilds: 20
+broken_bonds: {tensile: 282, shear: 27}
+steps: 32845
+dt: 1.879471491e-07  # s
+dt_critical: 2.088301657e-07  # s
+wall_seconds: 7.846327029
+setup_seconds: 0.004345319
+particle_steps_per_second: 5039986.207
+neighbour_rebuilds: 22
 stop_reason: post_peak
-energy: {boundary_work: 10.43468586, initial: 0, kinetic: 0.006600425307, bonds: 1.044302459, contacts: 2.962000038, damping: 2.111682261, friction: 3.898021153, broken_bonds: 0.4194231703, balance_error: 0.0007037729918}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 10.37610306, initial: 0, kinetic: 0.01357992665, bonds: 1.025533341, contacts: 3.013618311, damping: 1.968726718, friction: 3.887895925, broken_bonds: 0.4592605651, balance_error: -0.0007216850062}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,11 +32,11 @@ specimen:
   porosity: 0.3940108307
   mean_overlap: 0.00617933747
   max_overlap: 0.0282075697
-  residual_stress: 31598017.76  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.627949253
-  from_cache: false
+  residual_stress: 31637787.19  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 1.563737826  # 1/s
+strain_rate: 1.577833142  # 1/s
 files:
   curve_csv: seed1007_brazilian_curve.csv
   curve_png: seed1007_brazilian_curve.png
@@ -44,8 +44,8 @@ files:
   breaks_png: seed1007_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 674517f-dirty
-  date: 2026-12-20T17:20:49Z
+  commit: 17c58fe-dirty
+  date: 2026-12-20T22:32:29Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 12729026.01  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.3118640543  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.8666666667  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.5063291139  # share within R/2; uniform = 0.25
-peak_force: 24993.38413  # N
-peak_strain: 0.009900202076
+sigma_t: 12863330.28  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.3065159353  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.8571428571  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.5238095238  # share within R/2; uniform = 0.25
+peak_force: 25257.08994  # N
+peak_strain: 0.009858878923
 particles: 1204
 bonds: 6740
 slit_bonds: 4765
 coordination_number: 3.280730897
-broken_bonds: {tensile: 201, shear: 17}
-steps: 27711
-dt: 1.86461961e-07  # s
-dt_critical: 2.071799566e-07  # s
-wall_seconds: 7.280382801
-setup_seconds: 0.655084742
-particle_steps_per_second: 4582732.105
-neighbour_rebuilds: 14
+broken_bonds: {tensile: 199, shear: 18}
+steps: 27385
+dt: 1.866990295e-07  # s
+dt_critical: 2.074433662e-07  # s
+wall_seconds: 6.69767316
+setup_seconds: 0.003816671
+particle_steps_per_second: 4922835.022
+neighbour_rebuilds: 13
 stop_reason: post_peak
-energy: {boundary_work: 7.981038107, initial: 0, kinetic: 0.01239621947, bonds: 0.8018096196, contacts: 2.681941816, damping: 1.438656913, friction: 2.735264593, broken_bonds: 0.3013424639, balance_error: -0.001206169219}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 8.01402235, initial: 0, kinetic: 0.01024783824, bonds: 0.8051953211, contacts: 2.728913516, damping: 1.433079392, friction: 2.717841872, broken_bonds: 0.3090894456, balance_error: -0.001204759072}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,11 +32,11 @@ specimen:
   porosity: 0.3908067964
   mean_overlap: 0.007996410144
   max_overlap: 0.04653473858
-  residual_stress: 41944138.05  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 0.650204574
-  from_cache: false
+  residual_stress: 41996929.16  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 1.563737826  # 1/s
+strain_rate: 1.577833142  # 1/s
 files:
   curve_csv: seed1009_brazilian_curve.csv
   curve_png: seed1009_brazilian_curve.png
@@ -44,8 +44,8 @@ files:
   breaks_png: seed1009_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 674517f-dirty
-  date: 2026-12-20T17:23:00Z
+  commit: 17c58fe-dirty
+  date: 2026-12-20T22:34:22Z
   command: ""
   inputs:
     {}
