@@ -13,9 +13,9 @@ broken_bonds: {tensile: 577, shear: 0}
 steps: 28769
 dt: 1.150362784e-07  # s
 dt_critical: 1.278180872e-07  # s
-wall_seconds: 3.94997566
-setup_seconds: 0.002281584
-particle_steps_per_second: 8769136.567
+wall_seconds: 3.786364224
+setup_seconds: 0.002866472
+particle_steps_per_second: 9148057.068
 neighbour_rebuilds: 1
 stop_reason: post_peak
 energy: {boundary_work: 2.389630272, initial: 0, kinetic: 0.00227852988, bonds: 0.9529723505, contacts: 0.1705334634, damping: 0.9771294936, friction: 0.0142781989, broken_bonds: 0.2735080696, balance_error: 0.0004476986545}  # J; balance_error: (sum - work) / work
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 0f4bf9f
-  date: 2026-12-19T05:54:38Z
+  commit: 09dcb8f
+  date: 2026-12-20T22:49:23Z
   command: ""
   inputs:
     {}
