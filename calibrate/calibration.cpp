@@ -522,7 +522,7 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
         "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
         "data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts "
-        "at 6-10x the plain model's force, set by the rolling resistance, docs/cutting.md, "
+        "at 6-13x the plain model's force, set by the rolling resistance, docs/cutting.md, "
         "\"Stop 26\")";
   describe_strength_ratio_family();
 }
