@@ -68,6 +68,31 @@ CalibrationOptions small_calibration(double resolution, std::uint64_t verify_see
   options.verify_seeds = {verify_seed};
   return options;
 }
+
+// The target of a round trip: the macro properties that `picked` gives on `seeds`.
+CalibrationTarget target_of(const char* rock, const CalibrationSetup& s,
+                            const MicroParameters& picked, const std::vector<std::uint64_t>& seeds,
+                            Journal& journal) {
+  const Achieved truth = verify(s, picked, seeds, journal, nullptr, nullptr, {});
+  CalibrationTarget target;
+  target.rock = rock;
+  target.E = truth.E.mean;
+  target.nu = truth.nu.mean;
+  target.sigma_c = truth.sigma_c.mean;
+  target.sigma_t = truth.sigma_t.mean;
+  target.density = s.density;
+  target.friction = picked.friction;
+  return target;
+}
+
+void expect_calibrated_within_tolerance(const CalibrationOutcome& out,
+                                        const CalibrationTarget& target) {
+  EXPECT_EQ(out.status, CalibrationStatus::kCalibrated);
+  EXPECT_NEAR(out.error_E, 0.0, target.tolerance.E);
+  EXPECT_NEAR(out.error_nu, 0.0, target.tolerance.nu);
+  EXPECT_NEAR(out.error_sigma_c, 0.0, target.tolerance.sigma_c);
+  EXPECT_NEAR(out.error_sigma_t, 0.0, target.tolerance.sigma_t);
+}
 }  // namespace
 
 // Round trip: pick micro-parameters, simulate their macro properties, calibrate from those,
@@ -84,21 +109,9 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
   const auto dir = ts::scratch("round-trip");
   Journal journal((dir / "params.yaml.journal").string());
-  const Achieved truth = verify(s, picked, {7}, journal, nullptr, nullptr, {});
-  CalibrationTarget target;
-  target.rock = "round-trip";
-  target.E = truth.E.mean;
-  target.nu = truth.nu.mean;
-  target.sigma_c = truth.sigma_c.mean;
-  target.sigma_t = truth.sigma_t.mean;
-  target.density = s.density;
-  target.friction = picked.friction;
+  const CalibrationTarget target = target_of("round-trip", s, picked, {7}, journal);
   const CalibrationOutcome out = calibrate(target, options, journal);
-  EXPECT_EQ(out.status, CalibrationStatus::kCalibrated);
-  EXPECT_NEAR(out.error_E, 0.0, target.tolerance.E);
-  EXPECT_NEAR(out.error_nu, 0.0, target.tolerance.nu);
-  EXPECT_NEAR(out.error_sigma_c, 0.0, target.tolerance.sigma_c);
-  EXPECT_NEAR(out.error_sigma_t, 0.0, target.tolerance.sigma_t);
+  expect_calibrated_within_tolerance(out, target);
   EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
   EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
   EXPECT_LE(out.strength_runs, 20);
@@ -132,22 +145,10 @@ TEST(Calibration, ScreeningOnOnePackingRecoversPickedMicroParameters) {
   const MicroParameters picked{5e7, 0.3 * 5e7, 100.0, 1.0 * 100.0, 0.5};
   const auto dir = ts::scratch("screening");
   Journal journal((dir / "params.yaml.journal").string());
-  const Achieved truth = verify(s, picked, {7, 9}, journal, nullptr, nullptr, {});
-  CalibrationTarget target;
-  target.rock = "screening";
-  target.E = truth.E.mean;
-  target.nu = truth.nu.mean;
-  target.sigma_c = truth.sigma_c.mean;
-  target.sigma_t = truth.sigma_t.mean;
-  target.density = s.density;
-  target.friction = picked.friction;
+  CalibrationTarget target = target_of("screening", s, picked, {7, 9}, journal);
   target.strength_ratio = 1.0;
   const CalibrationOutcome out = calibrate(target, options, journal);
-  EXPECT_EQ(out.status, CalibrationStatus::kCalibrated);
-  EXPECT_NEAR(out.error_E, 0.0, target.tolerance.E);
-  EXPECT_NEAR(out.error_nu, 0.0, target.tolerance.nu);
-  EXPECT_NEAR(out.error_sigma_c, 0.0, target.tolerance.sigma_c);
-  EXPECT_NEAR(out.error_sigma_t, 0.0, target.tolerance.sigma_t);
+  expect_calibrated_within_tolerance(out, target);
   EXPECT_NEAR(out.point.stiffness_ratio, 0.3, 0.05);
   EXPECT_NEAR(out.micro.k_n / picked.k_n, 1.0, 0.1);
   EXPECT_NEAR(out.micro.R_n / picked.R_n, 1.0, 0.1);
