@@ -350,9 +350,11 @@ void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
 // packings' means. Packing-to-packing scatter is mostly a property of the packing, so the
 // ratio carries over to the screening probes nearby. 1 until such a probe exists.
 DimensionlessMacro Driver::screening_correction() const {
+  if (!screening()) return {1, 0, 1, 1};
+  const int all = static_cast<int>(opt_.fit_seeds.size());
   double all_c = 0, screen_c = 0, all_t = 0, screen_t = 0;
   for (const auto& p : o_.probes) {
-    if (p.kind != ProbeKind::kStrength || p.screening_mean.compressive == 0.0) continue;
+    if (p.kind != ProbeKind::kStrength || p.packings < all) continue;
     all_c += p.mean.compressive;
     screen_c += p.screening_mean.compressive;
     all_t += p.mean.tensile;
