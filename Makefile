@@ -38,11 +38,12 @@ SAN_TEST_ENV := $(TEST_ENV) ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_s
 test: build
 	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
 
-# Left out of the sanitized pass only: four long runs of code that shorter tests already take
-# through the sanitizers (the shipped-params verification of granite and of the slit sandstone,
-# while the plain sandstone's stays; the full-size round-trip calibration, while Resume and
+# Left out of the sanitized pass only: long runs of code that shorter tests already take
+# through the sanitizers: the shipped-params verification of the granites (the pattern's
+# `granite` matches both the plain and the slit one) and of the slit sandstone, while the plain
+# sandstone's stays; the full-size round-trip and screening calibrations, while Resume and
 # Unreachable run whole calibrations; the thread-count check, while BalancedRuns runs both
-# thread counts). Sanitized, they were a third of CI's time. They still run in `make test`.
+# thread counts. Sanitized, they were a third of CI's time. They still run in `make test`.
 # SAN_SKIP= runs everything.
 SAN_SKIP ?= ShippedParams.ReproducesItsVerification/(granite|sandstone_slit)|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount
 
