@@ -52,7 +52,6 @@ double CalibratedRock::strain_rate(double length, double r) const {
 CalibratedRock read_calibrated_rock(const std::string& file) {
   const ConfigNode params = ConfigNode::load_file(file);
   CalibratedRock rock;
-  rock.file = file;
   if (!params.has("material")) params.fail("material", "is missing: not a rockdem PARAMS.yaml");
   rock.material = read_material(params.section("material"));
   const ConfigNode specimen = params.section("specimen");

@@ -99,7 +99,6 @@ struct LabConfig {
 /// What a calibrated PARAMS.yaml fixes for a laboratory test of its rock (a lab config's
 /// `params:` key). The config's own specimen, loading, damping and time-step keys override it.
 struct CalibratedRock {
-  std::string file;
   MaterialConfig material;
   double radius = 0;          ///< the calibrated mean radius [m]
   double radius_ratio = 1.5;  ///< [-]

@@ -33,16 +33,16 @@ RockConfig read_rock(const ConfigNode& root) {
     c.params_file = resolve(root, r.path_text("params"));
     if (!std::filesystem::is_regular_file(c.params_file))
       r.fail("params", "parameter file '" + c.params_file + "' not found");
+    const calibrate::CalibratedRock calibrated = calibrate::read_calibrated_rock(c.params_file);
+    c.material = calibrated.material;
+    c.calibrated_radius = calibrated.radius;
+    c.radius_ratio = calibrated.radius_ratio;
+    c.bond_gap = calibrated.bond_gap;
+    c.slit_fraction = calibrated.slit_fraction;
+    c.local_damping = calibrated.local_damping;
+    c.time_step_safety = calibrated.time_step_safety;
+    // The cut also wants the measured strengths (for the analytical models) and the rock name.
     const ConfigNode params = ConfigNode::load_file(c.params_file);
-    c.material = calibrate::read_material(params.section("material"));
-    const ConfigNode specimen = params.section("specimen");
-    c.calibrated_radius = specimen.quantity("radius", dim::kLength, Range::positive());
-    c.radius_ratio = specimen.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
-    c.bond_gap = specimen.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
-    c.slit_fraction = specimen.number("slit_fraction", calibrate::slit_fraction_range(), 0.0);
-    c.local_damping = params.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
-    c.time_step_safety =
-        params.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
     const ConfigNode achieved = params.section("achieved");
     if (achieved.has("sigma_c") && achieved.has("sigma_t")) {
       c.sigma_c = achieved.section("sigma_c").quantity("mean", dim::kPressure, Range::positive());
