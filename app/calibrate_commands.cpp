@@ -36,6 +36,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.slit_fraction = t.slit_fraction;
   s.rolling_friction = t.rolling_friction;
   s.discs_per_packing = t.discs_per_packing;
+  s.confining_stress = t.triaxial.sigma_3;
   o.fit_seeds = t.seeds;
   o.screening_packings = t.screening_packings;
   o.verify_seeds = t.verification_seeds;
@@ -76,6 +77,11 @@ void print_table(const CalibrationTarget& g, const Achieved& a) {
               a.sigma_c.mean / 1e6, 100 * (a.sigma_c.mean / g.sigma_c - 1), a.sigma_c.std / 1e6);
   std::printf("%-9s %10.1f MPa %10.1f MPa %+8.2f %%  (std %.1f MPa)\n", "sigma_t", g.sigma_t / 1e6,
               a.sigma_t.mean / 1e6, 100 * (a.sigma_t.mean / g.sigma_t - 1), a.sigma_t.std / 1e6);
+  if (!g.triaxial.active()) return;
+  std::printf("%-9s %10.1f MPa %10.1f MPa %+8.2f %%  (std %.1f MPa; at sigma_3 %.3g MPa)\n",
+              "sigma_1", g.triaxial.sigma_1 / 1e6, a.sigma_1.mean / 1e6,
+              100 * (a.sigma_1.mean / g.triaxial.sigma_1 - 1), a.sigma_1.std / 1e6,
+              g.triaxial.sigma_3 / 1e6);
 }
 
 }  // namespace

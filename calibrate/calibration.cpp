@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "calibrate/balanced_runs.hpp"
+#include "calibrate/hoek_brown.hpp"
 #include "calibrate/probe.hpp"
 
 namespace rockdem::calibrate {
@@ -264,6 +265,7 @@ class Driver {
     for (int k = 0; k <= steps; ++k) visit(std::exp(lq_min + (lq_max - lq_min) * k / steps));
   }
   void finish_verification();
+  bool describe_triaxial_miss();
 
   const CalibrationTarget& g_;
   const CalibrationOptions& opt_;
@@ -478,7 +480,7 @@ Achieved achieved_from(const std::vector<ProbeResult>& runs, const MicroParamete
     c.push_back(p.response.compressive * m.R_n / (r * r));
     t.push_back(p.response.tensile * m.R_n / (r * r));
   }
-  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};
+  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t), {}};
 }
 
 void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, double rho) {
@@ -569,7 +571,7 @@ void Driver::finish_verification() {
   o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
                        opt_.progress, opt_.output_dir);
   o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
-  o_.laboratory_tests += opt_.setup.tests_per_full_run() * o_.verify_runs;
+  o_.laboratory_tests += opt_.setup.tests_per_verification() * o_.verify_runs;
   o_.simulated_tests += runs;
   o_.journaled += static_cast<int>(journal_.reused() - reused_before);
   o_.dem_seconds += seconds;
@@ -577,6 +579,29 @@ void Driver::finish_verification() {
   o_.error_nu = o_.verified.nu.mean - g_.nu;
   o_.error_sigma_c = o_.verified.sigma_c.mean / g_.sigma_c - 1.0;
   o_.error_sigma_t = o_.verified.sigma_t.mean / g_.sigma_t - 1.0;
+  if (g_.triaxial.active()) o_.error_sigma_1 = o_.verified.sigma_1.mean / g_.triaxial.sigma_1 - 1.0;
+}
+
+// The fit holds friction and rolling resistance at the target file's values, and they set the
+// confined strength (docs/calibration.md, "Triaxial target"): a miss is reported with the
+// direction to move them, and the four-property point is kept.
+bool Driver::describe_triaxial_miss() {
+  const TriaxialTarget& t = g_.triaxial;
+  if (!t.active() || std::abs(o_.error_sigma_1) <= g_.tolerance.sigma_1) return false;
+  const double m = hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean);
+  o_.unmet.push_back(format(
+      "sigma_1 at sigma_3 = %.4g MPa: %.4g MPa verified against %.4g MPa (%+.1f %%, tolerance "
+      "%.1f %%; Hoek-Brown m %.3g with the verified sigma_c); friction and rolling_friction, "
+      "which set it, are not searched",
+      t.sigma_3 / 1e6, o_.verified.sigma_1.mean / 1e6, t.sigma_1 / 1e6, 100.0 * o_.error_sigma_1,
+      100.0 * g_.tolerance.sigma_1, m));
+  const std::string direction = o_.error_sigma_1 > 0.0 ? "lower" : "raise";
+  const std::string triaxial_option =
+      direction + " rolling_friction (or friction) in TARGET.yaml and calibrate again: on the " +
+      "slit sandstone, rolling_friction 1 -> 0.25 lowered sigma_1 at 5 MPa from 221 to 189 MPa, " +
+      "and sigma_c and nu move with it (docs/calibration.md, \"Triaxial target\")";
+  o_.suggestion = o_.suggestion.empty() ? triaxial_option : o_.suggestion + "; " + triaxial_option;
+  return true;
 }
 
 CalibrationOutcome Driver::run() {
@@ -595,10 +620,11 @@ CalibrationOutcome Driver::run() {
   o_.fitted = achieved_from(corrected, o_.micro, r);
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
+  const bool triaxial_missed = describe_triaxial_miss();
   const bool within = within_tolerance(g_, o_.verified);
-  o_.status = !accepted && !o_.unmet.empty() ? CalibrationStatus::kUnreachable
-              : within                       ? CalibrationStatus::kCalibrated
-                                             : CalibrationStatus::kUnverified;
+  o_.status = (!accepted && !o_.unmet.empty()) || triaxial_missed ? CalibrationStatus::kUnreachable
+              : within                                            ? CalibrationStatus::kCalibrated
+                                                                  : CalibrationStatus::kUnverified;
   return o_;
 }
 
@@ -619,6 +645,9 @@ Statistic statistic_of(const std::vector<double>& values) {
 }
 
 bool within_tolerance(const CalibrationTarget& g, const Achieved& a) {
+  if (g.triaxial.active() && !(a.sigma_1.n > 0 && std::abs(a.sigma_1.mean / g.triaxial.sigma_1 -
+                                                           1.0) <= g.tolerance.sigma_1))
+    return false;
   return std::abs(a.E.mean / g.E - 1.0) <= g.tolerance.E &&
          std::abs(a.nu.mean - g.nu) <= g.tolerance.nu &&
          std::abs(a.sigma_c.mean / g.sigma_c - 1.0) <= g.tolerance.sigma_c &&
@@ -647,24 +676,29 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
         output_dir.empty() ? "" : output_dir + "/seed" + std::to_string(seeds[i]);
     results[i] = run_verification(setup, micro, seeds[i], journal, stem);
 #pragma omp critical(calibration_progress)
-    if (progress)
-      progress(
-          format("verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
-                 "MPa (%s %.1f s)",
-                 static_cast<unsigned long long>(seeds[i]), results[i].E / 1e6, results[i].nu,
-                 results[i].sigma_c / 1e6, results[i].sigma_t / 1e6,
-                 results[i].from_journal ? "journal," : "ran", results[i].seconds));
+    if (progress) {
+      const VerificationResult& v = results[i];
+      const std::string confined =
+          setup.confining_stress > 0.0 ? format(", sigma_1 %.2f MPa", v.sigma_1 / 1e6) : "";
+      progress(format(
+          "verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
+          "MPa%s (%s %.1f s)",
+          static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
+          v.sigma_t / 1e6, confined.c_str(), v.from_journal ? "journal," : "ran", v.seconds));
+    }
   });
-  std::vector<double> E, nu, c, t;
+  std::vector<double> E, nu, c, t, confined;
   for (const auto& r : results) {
     E.push_back(r.E);
     nu.push_back(r.nu);
     c.push_back(r.sigma_c);
     t.push_back(r.sigma_t);
-    if (runs && !r.from_journal) *runs += setup.tests_per_full_run();
+    if (setup.confining_stress > 0.0) confined.push_back(r.sigma_1);
+    if (runs) *runs += r.tests_run;
     if (seconds) *seconds += r.seconds;
   }
-  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t)};
+  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t),
+          statistic_of(confined)};
 }
 
 CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,

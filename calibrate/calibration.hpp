@@ -73,9 +73,11 @@ const char* status_name(CalibrationStatus s);
 
 struct Achieved {
   Statistic E, nu, sigma_c, sigma_t;  ///< [Pa], [-]
+  Statistic sigma_1;  ///< the triaxial tests' peak axial stress [Pa]; n = 0 when none ran
 };
 
-/// Whether the means are within the target's tolerance (relative; nu absolute).
+/// Whether the means are within the target's tolerance (relative; nu absolute), the triaxial
+/// target's sigma_1 included when there is one.
 bool within_tolerance(const CalibrationTarget& target, const Achieved& achieved);
 
 struct CalibrationOutcome {
@@ -87,6 +89,7 @@ struct CalibrationOutcome {
   Achieved verified;                ///< on the verification packings
   /// Relative errors of the verified means (nu: absolute) [-].
   double error_E = 0, error_nu = 0, error_sigma_c = 0, error_sigma_t = 0;
+  double error_sigma_1 = 0;        ///< of the triaxial target, relative; 0 when none [-]
   std::vector<std::string> unmet;  ///< human-readable, one per target missed
   std::string suggestion;          ///< the model option that would reach it
   /// Unreachable and R_T/R_n searched: the range of R_T/R_n whose fitted strengths stay
@@ -116,8 +119,9 @@ struct CalibrationOutcome {
 CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,
                              Journal& journal);
 
-/// Verification alone: the full UCS and Brazilian tests with `micro` on each seed; with an
-/// output folder, each test's results and curves are written there as seedN_ucs.yaml etc.
+/// Verification alone: the full UCS and Brazilian tests with `micro` on each seed, and the
+/// triaxial test when the setup has a confining stress; with an output folder, each test's
+/// results and curves are written there as seedN_ucs.yaml etc.
 Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
                 const std::vector<std::uint64_t>& seeds, Journal& journal, int* runs,
                 double* seconds, const std::function<void(const std::string&)>& progress,

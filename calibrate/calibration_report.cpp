@@ -112,17 +112,23 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
   md << line("| σc | %.1f MPa | %.1f ± %.1f MPa | %+.2f %% | %.1f %% |\n", g.sigma_c / 1e6,
              a.sigma_c.mean / 1e6, a.sigma_c.std / 1e6, 100 * o.error_sigma_c,
              100 * g.tolerance.sigma_c);
-  md << line("| σt | %.1f MPa | %.1f ± %.1f MPa | %+.2f %% | %.1f %% |\n\n", g.sigma_t / 1e6,
+  md << line("| σt | %.1f MPa | %.1f ± %.1f MPa | %+.2f %% | %.1f %% |\n", g.sigma_t / 1e6,
              a.sigma_t.mean / 1e6, a.sigma_t.std / 1e6, 100 * o.error_sigma_t,
              100 * g.tolerance.sigma_t);
+  if (g.triaxial.active())
+    md << line(
+        "| σ1 at σ3 = %.3g MPa (prism) | %.1f MPa | %.1f ± %.1f MPa | %+.2f %% | %.1f %% |\n",
+        g.triaxial.sigma_3 / 1e6, g.triaxial.sigma_1 / 1e6, a.sigma_1.mean / 1e6,
+        a.sigma_1.std / 1e6, 100 * o.error_sigma_1, 100 * g.tolerance.sigma_1);
+  md << "\n";
   md << line(
       "Micro-parameters: k_n = %.4g N/m, k_T = %.4g N/m (k_T/k_n = %.4f), R_n = %.4g N, "
       "R_T = %.4g N (R_T/R_n = %.3f), friction %.2f.\n\n",
       o.micro.k_n, o.micro.k_T, o.point.stiffness_ratio, o.micro.R_n, o.micro.R_T,
       o.point.strength_ratio, o.micro.friction);
   if (!o.unmet.empty()) {
-    md << "**Unreachable with this contact model.** The parameters above are the closest point "
-          "(weighted least squares of the relative errors). Unmet:\n\n";
+    md << "**Unreachable with this contact model and these fixed options.** The parameters above "
+          "are the closest point (weighted least squares of the relative errors). Unmet:\n\n";
     for (const auto& u : o.unmet) md << "- " << u << "\n";
     md << "\nModel option: " << o.suggestion << ".\n\n";
     if (!o.undetermined.empty()) md << "**Near-tie.** " << o.undetermined << ".\n\n";

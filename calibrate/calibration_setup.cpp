@@ -13,7 +13,8 @@ double CalibrationSetup::strain_rate(double k_n, double R_n, double length, doub
 
 LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
                          LabTest test, ProbeKind kind) {
-  const bool ucs = test == LabTest::kUcs;
+  const bool triaxial = test == LabTest::kTriaxial;
+  const bool ucs = test == LabTest::kUcs || triaxial;  // the same specimen size and loading
   YAML::Node n;
   auto material = n["material"];
   const bool elastic = kind == ProbeKind::kElastic;
@@ -27,8 +28,13 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   material["density"] = s.density;
   auto specimen = n["specimen"];
   specimen["packing"] = "random";
-  specimen["shape"] = ucs ? "cylinder" : "disc";
-  specimen["diameter"] = s.diameter();
+  if (triaxial) {
+    specimen["shape"] = "prism";
+    specimen["width"] = s.diameter();
+  } else {
+    specimen["shape"] = ucs ? "cylinder" : "disc";
+    specimen["diameter"] = s.diameter();
+  }
   specimen["height"] = ucs ? s.ucs_height() : s.disc_thickness();
   specimen["radius"] = s.radius;
   specimen["radius_ratio"] = s.radius_ratio;
@@ -45,6 +51,10 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
     // The peak of an unbreakable specimen is the last sample: fit past the ramp.
     loading["fit_low"] = 0.3;
     loading["fit_high"] = 0.9;
+  } else if (triaxial) {
+    if (!(s.confining_stress > 0.0)) throw std::invalid_argument("confining_stress not set");
+    loading["stop_fraction"] = s.triaxial_stop_fraction;
+    loading["confining_stress"] = s.confining_stress;
   } else {
     loading["stop_fraction"] = s.stop_fraction;
   }

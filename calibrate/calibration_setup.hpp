@@ -51,10 +51,19 @@ struct CalibrationSetup {
   /// Platen strain of the elastic-only runs [-]; 0: 40 % of the target's sigma_c / E, the
   /// strain range that the E window (10-50 % of the peak) of the full test spans.
   double elastic_strain = 0.0;
+  /// Confining stress of the verification's triaxial test [Pa]; 0: none. With a triaxial
+  /// target, each verification packing also runs as a prism (the UCS cylinder's diameter as
+  /// width, its height) confined at this stress (TriaxialTarget).
+  double confining_stress = 0.0;
+  /// The triaxial test stops once below this fraction of its peak [-]. A confined specimen
+  /// softens slowly after its peak; at 0.7 a confined slit prism ran on to 3-5 % strain.
+  double triaxial_stop_fraction = 0.9;
 
   double diameter() const { return 2.0 * radius * resolution; }  ///< UCS and Brazilian [m]
   /// Laboratory tests of one strength probe or verification run: the UCS and its discs.
   int tests_per_full_run() const { return 1 + discs_per_packing; }
+  /// Laboratory tests of one verification run: a full run and the triaxial test, if any.
+  int tests_per_verification() const { return tests_per_full_run() + (confining_stress > 0.0); }
   double ucs_height() const { return 2.0 * diameter(); }
   double disc_thickness() const { return 0.5 * diameter(); }
   /// The strain rate [1/s] of a test of length `length` [m] with normal stiffness k_n [N/m]
@@ -95,7 +104,8 @@ inline double rate_for(const CalibrationSetup& s, ProbeKind kind) {
   return kind == ProbeKind::kElastic ? s.elastic_rate : s.dimensionless_rate;
 }
 
-/// The UCS or Brazilian configuration for micro-parameters `micro` on packing `seed`.
+/// The UCS, Brazilian or (verification only) triaxial configuration for micro-parameters `micro` on
+/// packing `seed`.
 LabConfig lab_config_for(const CalibrationSetup& setup, const MicroParameters& micro,
                          std::uint64_t seed, LabTest test, ProbeKind kind);
 

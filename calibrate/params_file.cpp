@@ -42,6 +42,7 @@ void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
   emit_statistic(y, "nu", a.nu, 1.0, "");
   emit_statistic(y, "sigma_c", a.sigma_c, 1e6, "MPa");
   emit_statistic(y, "sigma_t", a.sigma_t, 1e6, "MPa");
+  if (a.sigma_1.n > 0) emit_statistic(y, "sigma_1", a.sigma_1, 1e6, "MPa");
   y << YAML::EndMap;
 }
 
@@ -53,7 +54,27 @@ void emit_target(YAML::Emitter& y, const CalibrationTarget& g) {
   y << YAML::Key << "tolerance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
     << YAML::Value << g.tolerance.E << YAML::Key << "nu" << YAML::Value << g.tolerance.nu
     << YAML::Key << "sigma_c" << YAML::Value << g.tolerance.sigma_c << YAML::Key << "sigma_t"
-    << YAML::Value << g.tolerance.sigma_t << YAML::EndMap << YAML::Comment("relative, nu absolute");
+    << YAML::Value << g.tolerance.sigma_t;
+  if (g.triaxial.active()) y << YAML::Key << "sigma_1" << YAML::Value << g.tolerance.sigma_1;
+  y << YAML::EndMap << YAML::Comment("relative, nu absolute");
+  if (!g.triaxial.active()) return;
+  y << YAML::Key << "triaxial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "sigma_3" << YAML::Value << with_unit(g.triaxial.sigma_3 / 1e6, "MPa") << YAML::Key
+    << "sigma_1" << YAML::Value << with_unit(g.triaxial.sigma_1 / 1e6, "MPa");
+  if (g.triaxial.hoek_brown_m > 0.0)
+    y << YAML::Key << "hoek_brown_m" << YAML::Value << g.triaxial.hoek_brown_m;
+  y << YAML::EndMap << YAML::Comment("target: peak axial stress at the confining stress");
+}
+
+// sigma_1 of a report or PARAMS.yaml: against the triaxial target, if any.
+void emit_errors(YAML::Emitter& y, const CalibrationTarget& g, const Achieved& a) {
+  y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
+    << YAML::Value << a.E.mean / g.E - 1.0 << YAML::Key << "nu" << YAML::Value << a.nu.mean - g.nu
+    << YAML::Key << "sigma_c" << YAML::Value << a.sigma_c.mean / g.sigma_c - 1.0 << YAML::Key
+    << "sigma_t" << YAML::Value << a.sigma_t.mean / g.sigma_t - 1.0;
+  if (g.triaxial.active())
+    y << YAML::Key << "sigma_1" << YAML::Value << a.sigma_1.mean / g.triaxial.sigma_1 - 1.0;
+  y << YAML::EndMap;
 }
 
 void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds) {
@@ -105,6 +126,12 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     << "shape" << YAML::Value << "disc" << YAML::Key << "diameter" << YAML::Value
     << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
     << with_unit(s.disc_thickness() * 1e3, "mm") << YAML::EndMap;
+  if (s.confining_stress > 0.0)
+    y << YAML::Key << "triaxial" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "shape" << YAML::Value << "prism" << YAML::Key << "width" << YAML::Value
+      << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
+      << with_unit(s.ucs_height() * 1e3, "mm") << YAML::Key << "stop_fraction" << YAML::Value
+      << s.triaxial_stop_fraction << YAML::EndMap;
   y << YAML::EndMap;
   y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "local"
     << YAML::Value << s.local_damping << YAML::Key << "viscous" << YAML::Value << 0.0
@@ -136,11 +163,8 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     y << YAML::Key << "strength_ratio_fixed" << YAML::Value << g.strength_ratio
       << YAML::Comment("R_T/R_n held by the target file, not searched");
   emit_achieved(y, "achieved", c.verified);
-  y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
-    << YAML::Value << c.error_E << YAML::Key << "nu" << YAML::Value << c.error_nu << YAML::Key
-    << "sigma_c" << YAML::Value << c.error_sigma_c << YAML::Key << "sigma_t" << YAML::Value
-    << c.error_sigma_t << YAML::EndMap
-    << YAML::Comment("verified means against targets; relative, nu absolute");
+  emit_errors(y, g, c.verified);
+  y << YAML::Comment("verified means against targets; relative, nu absolute");
   y << YAML::Key << "fitting" << YAML::Value << YAML::BeginMap;
   emit_seeds(y, "seeds", o.fit_seeds);
   if (o.screening_packings > 0 && o.screening_packings < static_cast<int>(o.fit_seeds.size()))
@@ -198,13 +222,35 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   io::write_file_atomically(path, std::string(y.c_str()) + "\n");
 }
 
+namespace {
+
+// The triaxial target and the verification's confined prism, as write_params wrote them.
+void read_triaxial(const io::ConfigNode& root, ParamsFile& f) {
+  using io::Range;
+  namespace dim = io::dim;
+  if (!root.has("triaxial")) return;
+  const io::ConfigNode t = root.section("triaxial");
+  t.allow_keys({"sigma_3", "sigma_1", "hoek_brown_m"});
+  TriaxialTarget& g = f.target.triaxial;
+  g.sigma_3 = t.quantity("sigma_3", dim::kPressure, Range::positive());
+  g.sigma_1 = t.quantity("sigma_1", dim::kPressure, Range::positive());
+  g.hoek_brown_m = t.number("hoek_brown_m", Range::positive(), 0.0);
+  f.setup.confining_stress = g.sigma_3;
+  const io::ConfigNode prism = root.section("specimen").section("triaxial");
+  prism.allow_keys({"shape", "width", "height", "stop_fraction"});
+  f.setup.triaxial_stop_fraction =
+      prism.number("stop_fraction", Range::open(0.0, 1.0), f.setup.triaxial_stop_fraction);
+}
+
+}  // namespace
+
 ParamsFile read_params(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   ParamsFile f;
   root.allow_keys({"rock", "status", "material", "specimen", "damping", "loading", "time_step",
-                   "dimensionless", "target", "tolerance", "achieved", "errors", "fitting",
-                   "verification", "unreachable", "cost", "provenance"});
+                   "dimensionless", "target", "triaxial", "tolerance", "achieved", "errors",
+                   "fitting", "verification", "unreachable", "cost", "provenance"});
   f.rock = root.text("rock", {}, "rock");
   f.status = root.text("status", {"calibrated", "unreachable", "unverified"});
   const io::ConfigNode m = root.section("material");
@@ -221,7 +267,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
   if (!root.has("specimen")) root.fail("specimen", "is missing");
   const io::ConfigNode sp = root.section("specimen");
   sp.allow_keys({"radius", "radius_ratio", "resolution", "bond_gap", "slit_fraction",
-                 "discs_per_packing", "ucs", "brazilian"});
+                 "discs_per_packing", "ucs", "brazilian", "triaxial"});
   s.radius = sp.quantity("radius", dim::kLength, Range::positive());
   s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
   s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
@@ -257,11 +303,13 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.rolling_friction = s.rolling_friction;
   f.target.discs_per_packing = s.discs_per_packing;
   const io::ConfigNode tol = root.section("tolerance");
-  tol.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
+  tol.allow_keys({"E", "nu", "sigma_c", "sigma_t", "sigma_1"});
   f.target.tolerance.E = tol.number("E", Range::open(0.0, 1.0), 0.02);
   f.target.tolerance.nu = tol.number("nu", Range::open(0.0, 0.5), 0.01);
   f.target.tolerance.sigma_c = tol.number("sigma_c", Range::open(0.0, 1.0), 0.03);
   f.target.tolerance.sigma_t = tol.number("sigma_t", Range::open(0.0, 1.0), 0.03);
+  f.target.tolerance.sigma_1 = tol.number("sigma_1", Range::open(0.0, 1.0), 0.05);
+  read_triaxial(root, f);
   for (long v : root.section("fitting").integer_list("seeds", 0, kMaxPackingSeed, {1, 2, 3}))
     f.fit_seeds.push_back(static_cast<std::uint64_t>(v));
   for (long v :
@@ -286,11 +334,7 @@ std::string verify_report_yaml(const ParamsFile& p, const Achieved& a,
   emit_seeds(y, "seeds", seeds);
   emit_achieved(y, "achieved", a);
   emit_target(y, p.target);
-  y << YAML::Key << "errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "E"
-    << YAML::Value << a.E.mean / p.target.E - 1.0 << YAML::Key << "nu" << YAML::Value
-    << a.nu.mean - p.target.nu << YAML::Key << "sigma_c" << YAML::Value
-    << a.sigma_c.mean / p.target.sigma_c - 1.0 << YAML::Key << "sigma_t" << YAML::Value
-    << a.sigma_t.mean / p.target.sigma_t - 1.0 << YAML::EndMap;
+  emit_errors(y, p.target, a);
   y << YAML::Key << "provenance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "rockdem" << YAML::Value << ROCKDEM_VERSION << YAML::Key << "commit" << YAML::Value
     << ROCKDEM_COMMIT << YAML::Key << "date" << YAML::Value << io::utc_timestamp() << YAML::EndMap;

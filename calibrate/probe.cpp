@@ -5,6 +5,7 @@
 
 #include "calibrate/lab_brazilian.hpp"
 #include "calibrate/lab_report.hpp"
+#include "calibrate/lab_triaxial.hpp"
 #include "calibrate/lab_ucs.hpp"
 
 namespace rockdem::calibrate {
@@ -99,29 +100,64 @@ ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::
 
 namespace rockdem::calibrate {
 
+namespace {
+
+// The lab test `test` of a verification run, its result written next to the stem if any.
+LabResult run_verification_test(const CalibrationSetup& s, const MicroParameters& m,
+                                std::uint64_t seed, LabTest test, const std::string& output_stem) {
+  LabConfig config = lab_config_for(s, m, seed, test, ProbeKind::kVerify);
+  const LabResult result = test == LabTest::kUcs ? run_ucs(config) : run_triaxial(config);
+  if (!output_stem.empty()) {
+    config.output.plot = true;
+    write_lab_result(output_stem + "_" + lab_test_name(test) + ".yaml", config, result,
+                     {"<calibration>", 1, "", {}});
+  }
+  return result;
+}
+
+// The triaxial test has its own journal entry, so that adding a triaxial target to a finished
+// calibration runs only the confined prisms.
+void run_verification_triaxial(const CalibrationSetup& s, const MicroParameters& m,
+                               std::uint64_t seed, Journal& journal, const std::string& output_stem,
+                               VerificationResult& out) {
+  char extra[96];
+  std::snprintf(extra, sizeof extra, " sigma_3=%.17g stop=%.17g", s.confining_stress,
+                s.triaxial_stop_fraction);
+  const std::string key =
+      "triaxial" + probe_key(s, m, seed, ProbeKind::kStrength).substr(8) + extra;
+  if (const auto v = journal.find(key); v && v->size() == 2) {
+    out.sigma_1 = (*v)[0];
+    out.seconds += (*v)[1];
+    return;
+  }
+  const LabResult confined = run_verification_test(s, m, seed, LabTest::kTriaxial, output_stem);
+  out.sigma_1 = confined.sigma_1;
+  const double seconds = confined.wall_seconds + confined.setup_seconds;
+  out.seconds += seconds;
+  out.from_journal = false;
+  out.tests_run += 1;
+  journal.record(key, {out.sigma_1, seconds});
+}
+
+}  // namespace
+
 VerificationResult run_verification(const CalibrationSetup& s, const MicroParameters& m,
                                     std::uint64_t seed, Journal& journal,
                                     const std::string& output_stem) {
   const std::string key = "verify" + probe_key(s, m, seed, ProbeKind::kStrength).substr(8);
   VerificationResult out;
   if (const auto v = journal.find(key); v && v->size() == 5) {
-    out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], (*v)[4], true};
-    return out;
+    out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], 0.0, (*v)[4], true, 0};
+  } else {
+    const LabResult ucs = run_verification_test(s, m, seed, LabTest::kUcs, output_stem);
+    const DiscMean discs = run_discs(s, m, seed, ProbeKind::kVerify, output_stem);
+    out = {ucs.E,       ucs.nu,
+           ucs.sigma_c, discs.sigma_t,
+           0.0,         ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
+           false,       s.tests_per_full_run()};
+    journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds});
   }
-  LabConfig ucs_config = lab_config_for(s, m, seed, LabTest::kUcs, ProbeKind::kVerify);
-  const LabResult ucs = run_ucs(ucs_config);
-  if (!output_stem.empty()) {
-    ucs_config.output.plot = true;
-    write_lab_result(output_stem + "_ucs.yaml", ucs_config, ucs, {"<calibration>", 1, "", {}});
-  }
-  const DiscMean discs = run_discs(s, m, seed, ProbeKind::kVerify, output_stem);
-  out = {ucs.E,
-         ucs.nu,
-         ucs.sigma_c,
-         discs.sigma_t,
-         ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
-         false};
-  journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds});
+  if (s.confining_stress > 0.0) run_verification_triaxial(s, m, seed, journal, output_stem, out);
   return out;
 }
 

@@ -33,13 +33,16 @@ namespace rockdem::calibrate {
 
 struct VerificationResult {
   double E = 0, nu = 0, sigma_c = 0, sigma_t = 0;  ///< [Pa], [-]
+  double sigma_1 = 0;  ///< the triaxial test's peak axial stress [Pa]; 0 when none ran
   double seconds = 0;
-  bool from_journal = false;
+  bool from_journal = false;  ///< every test of it read back from the journal
+  int tests_run = 0;          ///< laboratory tests simulated for it (0 if all journaled)
 };
 
-/// The full UCS and Brazilian tests (ProbeKind::kVerify) with micro-parameters `micro`. With
-/// an output stem, each test's RESULT.yaml, curves (CSV, PNG) and breaks go to
-/// STEM_ucs.yaml, STEM_brazilian.yaml and their companions.
+/// The full UCS and Brazilian tests (ProbeKind::kVerify) with micro-parameters `micro`, and
+/// the triaxial test when the setup has a confining stress. With an output stem, each test's
+/// RESULT.yaml, curves (CSV, PNG) and breaks go to STEM_ucs.yaml, STEM_brazilian.yaml,
+/// STEM_triaxial.yaml and their companions.
 VerificationResult run_verification(const CalibrationSetup& setup, const MicroParameters& micro,
                                     std::uint64_t seed, Journal& journal,
                                     const std::string& output_stem = "");

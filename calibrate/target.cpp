@@ -1,8 +1,10 @@
 #include "calibrate/target.hpp"
 
+#include <cstdio>
 #include <utility>
 
 #include "calibrate/calibration_setup.hpp"
+#include "calibrate/hoek_brown.hpp"
 #include "calibrate/lab_config.hpp"
 
 namespace rockdem::calibrate {
@@ -22,6 +24,34 @@ void check_disc_seeds(const io::ConfigNode& root, const CalibrationTarget& t) {
     root.fail("verification_seeds", shared + "; verification needs fresh packings");
 }
 
+// `triaxial: {sigma_3: 5 MPa, sigma_1: 169 MPa}` or `{sigma_3: 5 MPa, hoek_brown_m: 17}`.
+TriaxialTarget read_triaxial(const io::ConfigNode& root, double sigma_c) {
+  using io::Range;
+  namespace dim = io::dim;
+  TriaxialTarget t;
+  if (!root.has("triaxial")) return t;
+  const io::ConfigNode n = root.section("triaxial");
+  n.allow_keys({"sigma_3", "sigma_1", "hoek_brown_m"});
+  if (!n.has("sigma_3")) n.fail("sigma_3", "is missing: the confining stress, e.g. 5 MPa");
+  t.sigma_3 = n.quantity("sigma_3", dim::kPressure, Range{0.0, sigma_c, true, false});
+  if (n.has("sigma_1") == n.has("hoek_brown_m"))
+    n.fail("sigma_1", "give exactly one of sigma_1 (the peak axial stress) or hoek_brown_m");
+  if (n.has("hoek_brown_m")) {
+    t.hoek_brown_m = n.number("hoek_brown_m", Range{0.0, 100.0, true, false});
+    t.sigma_1 = hoek_brown_sigma_1(sigma_c, t.sigma_3, t.hoek_brown_m);
+  } else {
+    t.sigma_1 = n.quantity("sigma_1", dim::kPressure, Range::positive());
+    // Below sigma_c + sigma_3 the confinement would weaken the rock: Hoek-Brown with m <= 0.
+    if (t.sigma_1 <= sigma_c + t.sigma_3) {
+      char bound[64];
+      std::snprintf(bound, sizeof bound, "%.6g MPa", (sigma_c + t.sigma_3) / 1e6);
+      n.fail("sigma_1", std::string("must exceed target.sigma_c + sigma_3 = ") + bound +
+                            " (a confined rock is stronger; Hoek-Brown m > 0)");
+    }
+  }
+  return t;
+}
+
 }  // namespace
 
 CalibrationTarget read_target(const io::ConfigNode& root) {
@@ -29,7 +59,7 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
                    "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
-                   "strength_ratio", "tolerance", "seeds", "screening_packings",
+                   "strength_ratio", "triaxial", "tolerance", "seeds", "screening_packings",
                    "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
@@ -54,12 +84,16 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.discs_per_packing = static_cast<int>(root.integer("discs_per_packing", 1, 64, 1));
   if (root.has("strength_ratio"))
     t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
+  t.triaxial = read_triaxial(root, t.sigma_c);
   const io::ConfigNode tolerance = root.section("tolerance");
-  tolerance.allow_keys({"E", "nu", "sigma_c", "sigma_t"});
+  tolerance.allow_keys({"E", "nu", "sigma_c", "sigma_t", "sigma_1"});
   t.tolerance.E = tolerance.number("E", Range::open(0.0, 1.0), 0.02);
   t.tolerance.nu = tolerance.number("nu", Range::open(0.0, 0.5), 0.01);
   t.tolerance.sigma_c = tolerance.number("sigma_c", Range::open(0.0, 1.0), 0.03);
   t.tolerance.sigma_t = tolerance.number("sigma_t", Range::open(0.0, 1.0), 0.03);
+  if (tolerance.has("sigma_1") && !t.triaxial.active())
+    tolerance.fail("sigma_1", "applies to a triaxial target, and there is none");
+  t.tolerance.sigma_1 = tolerance.number("sigma_1", Range::open(0.0, 1.0), 0.05);
   t.seeds.clear();
   for (long s : root.integer_list("seeds", 0, kMaxPackingSeed, {1, 2, 3}))
     t.seeds.push_back(static_cast<std::uint64_t>(s));

@@ -14,6 +14,19 @@ struct TargetTolerance {
   double nu = 0.01;       ///< absolute [-]
   double sigma_c = 0.03;  ///< relative [-]
   double sigma_t = 0.03;  ///< relative [-]
+  /// Of the triaxial target's sigma_1, relative [-]: a confined strength is known less well.
+  double sigma_1 = 0.05;
+};
+
+/// An optional fifth property: the peak axial stress of a triaxial test at one confining
+/// stress (TARGET.yaml `triaxial: {sigma_3, sigma_1}` or `{sigma_3, hoek_brown_m}`). It is
+/// verified on confined prisms of the verification packings; the fit does not search the
+/// friction or rolling resistance that set it (docs/calibration.md, "Triaxial target").
+struct TriaxialTarget {
+  double sigma_3 = 0;       ///< confining stress [Pa]; 0: no triaxial target
+  double sigma_1 = 0;       ///< peak axial stress at sigma_3 [Pa]
+  double hoek_brown_m = 0;  ///< the m sigma_1 was derived from; 0 when sigma_1 was given [-]
+  bool active() const { return sigma_3 > 0.0; }
 };
 
 struct CalibrationTarget {
@@ -42,6 +55,7 @@ struct CalibrationTarget {
   /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
   /// and it sets the bonds' shear strength, which cutting loads.
   double strength_ratio = 0;
+  TriaxialTarget triaxial;
   TargetTolerance tolerance;
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
   /// The first N of `seeds`, in [1, number of seeds]: the elastic search and the two initial

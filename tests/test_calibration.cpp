@@ -102,7 +102,7 @@ void expect_calibrated_within_tolerance(const CalibrationOutcome& out,
 // scatter. (At 1e-2, a single small specimen's sigma_c jumped by 4 % between nearby
 // parameters: small specimens are more rate-sensitive than the full-size ones the default
 // was chosen on.)
-TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
+TEST(Calibration, RoundTripRecoversPickedMicroParametersAndChecksAConfinedStrength) {
   CalibrationOptions options = small_calibration(10, 7);
   CalibrationSetup& s = options.setup;
   s.dimensionless_rate = 4e-3;
@@ -128,6 +128,38 @@ TEST(Calibration, RoundTripRecoversPickedMicroParameters) {
   EXPECT_EQ(again.micro.R_n, out.micro.R_n);
   EXPECT_EQ(again.micro.R_T, out.micro.R_T);
   EXPECT_EQ(again.verified.sigma_t.mean, out.verified.sigma_t.mean);
+
+  // A fifth property, sigma_1 at sigma_3 = 10 % of sigma_c, verified on a confined prism of
+  // the verification packing. From the same journal only that prism is simulated. The
+  // picked parameters' own sigma_1 is met; one 30 % above it is unreachable, since friction
+  // and rolling resistance are not searched, and the four-property point is kept.
+  CalibrationOptions confined = options;
+  confined.setup.confining_stress = 0.1 * target.sigma_c;
+  const Achieved picked_confined =
+      verify(confined.setup, picked, {7}, reopened, nullptr, nullptr, {});
+  ASSERT_EQ(picked_confined.sigma_1.n, 1);
+  EXPECT_GT(picked_confined.sigma_1.mean, target.sigma_c + confined.setup.confining_stress);
+  CalibrationTarget five = target;
+  five.triaxial = {confined.setup.confining_stress, picked_confined.sigma_1.mean, 0.0};
+  // The four targets leave the fit a few per cent from the picked k_n and k_T/k_n, and its
+  // sigma_1 came out 5.1 % above the picked parameters' (74.9 against 71.3 MPa).
+  five.tolerance.sigma_1 = 0.1;
+  const CalibrationOutcome met = calibrate(five, confined, reopened);
+  EXPECT_EQ(met.status, CalibrationStatus::kCalibrated);
+  EXPECT_EQ(met.simulated_tests, 1);
+  EXPECT_EQ(met.laboratory_tests, out.laboratory_tests + 1);
+  ASSERT_EQ(met.verified.sigma_1.n, 1);
+  EXPECT_NEAR(met.error_sigma_1, 0.0, five.tolerance.sigma_1);
+  EXPECT_EQ(met.micro.R_n, out.micro.R_n);
+  five.triaxial.sigma_1 *= 1.3;
+  const CalibrationOutcome missed = calibrate(five, confined, reopened);
+  EXPECT_EQ(missed.status, CalibrationStatus::kUnreachable);
+  EXPECT_EQ(missed.simulated_tests, 0);
+  EXPECT_NEAR(missed.error_sigma_1, met.verified.sigma_1.mean / five.triaxial.sigma_1 - 1.0, 1e-12);
+  ASSERT_FALSE(missed.unmet.empty());
+  EXPECT_NE(missed.unmet.back().find("sigma_1 at sigma_3"), std::string::npos);
+  EXPECT_NE(missed.suggestion.find("raise rolling_friction"), std::string::npos);
+  EXPECT_EQ(missed.micro.R_n, out.micro.R_n);
 }
 
 // Screening: the elastic search and the two initial strength probes run on the first of two

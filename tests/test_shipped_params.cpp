@@ -50,7 +50,8 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
     const YAML::Node stored = YAML::LoadFile(entry.path().string())["achieved"];
     const YAML::Node rerun = YAML::LoadFile(report.string())["achieved"];
-    for (const char* key : {"E", "nu", "sigma_c", "sigma_t"}) {
+    for (const char* key : {"E", "nu", "sigma_c", "sigma_t", "sigma_1"}) {
+      if (!stored[key]) continue;  // sigma_1: only with a triaxial target
       const double expected = stored[key]["values"][0].as<double>();
       const double got = rerun[key]["values"][0].as<double>();
       const double tolerance = std::string(key) == "nu" ? 0.002 : 0.005 * std::abs(expected);
@@ -63,8 +64,10 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
         for (double& x : v) x *= 1e6;  // stored in MPa
       return rockdem::calibrate::statistic_of(v);
     };
+    const rockdem::calibrate::Statistic confined =
+        stored["sigma_1"] ? stat("sigma_1") : rockdem::calibrate::Statistic{};
     const bool within = rockdem::calibrate::within_tolerance(
-        params.target, {stat("E"), stat("nu"), stat("sigma_c"), stat("sigma_t")});
+        params.target, {stat("E"), stat("nu"), stat("sigma_c"), stat("sigma_t"), confined});
     EXPECT_EQ(within, params.status == "calibrated") << entry.path() << " " << params.status;
   }
 }

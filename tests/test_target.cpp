@@ -1,6 +1,7 @@
 // TARGET.yaml: the laboratory properties a calibration aims at.
 #include <gtest/gtest.h>
 
+#include "calibrate/hoek_brown.hpp"
 #include "calibrate/target.hpp"
 #include "io/errors.hpp"
 
@@ -106,4 +107,50 @@ TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.2, sigma_c: 1 MPa, sigma_t: 2 MPa}\ndensity: 1\n")
                 .find("must be below"),
             std::string::npos);
+}
+
+// The fifth property: sigma_1 at one sigma_3, given directly or as Hoek-Brown's m.
+TEST(Target, TriaxialTargetGivenAsSigma1OrHoekBrownM) {
+  EXPECT_FALSE(read(kGood).triaxial.active());
+  const auto direct = read(kGood + "triaxial: {sigma_3: 5 MPa, sigma_1: 169 MPa}\n");
+  EXPECT_DOUBLE_EQ(direct.triaxial.sigma_3, 5e6);
+  EXPECT_DOUBLE_EQ(direct.triaxial.sigma_1, 169e6);
+  EXPECT_EQ(direct.triaxial.hoek_brown_m, 0.0);
+  EXPECT_DOUBLE_EQ(direct.tolerance.sigma_1, 0.05);
+  // Hoek-Brown by hand: 5 + 127 sqrt(17 x 5 / 127 + 1) = 169.0853... MPa.
+  const auto m = read(kGood +
+                      "triaxial: {sigma_3: 5 MPa, hoek_brown_m: 17}\n"
+                      "tolerance: {sigma_1: 8 %}\n");
+  EXPECT_NEAR(m.triaxial.sigma_1, 169.0853e6, 0.0001e6);
+  EXPECT_DOUBLE_EQ(m.triaxial.hoek_brown_m, 17.0);
+  EXPECT_DOUBLE_EQ(m.tolerance.sigma_1, 0.08);
+  EXPECT_NEAR(calibrate::hoek_brown_m(127e6, 5e6, m.triaxial.sigma_1), 17.0, 1e-9);
+  // m = 0 is Tresca's limit: the deviator at failure is sigma_c whatever sigma_3.
+  EXPECT_DOUBLE_EQ(calibrate::hoek_brown_sigma_1(127e6, 5e6, 0.0), 132e6);
+}
+
+TEST(Target, BadTriaxialTargetsNameTheKey) {
+  auto error = [](const std::string& extra) { return error_of(kGood + extra); };
+  EXPECT_NE(error("triaxial: {sigma_1: 169 MPa}\n").find("'triaxial.sigma_3': is missing"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa}\n").find("give exactly one of sigma_1"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa, sigma_1: 169 MPa, hoek_brown_m: 17}\n")
+                .find("give exactly one of sigma_1"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 0 MPa, sigma_1: 169 MPa}\n").find("'triaxial.sigma_3'"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 200 MPa, sigma_1: 400 MPa}\n").find("'triaxial.sigma_3'"),
+            std::string::npos);
+  // Weaker confined than sigma_c + sigma_3: Hoek-Brown m below 0.
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa, sigma_1: 130 MPa}\n").find("'triaxial.sigma_1'"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa, hoek_brown_m: -1}\n").find("'triaxial.hoek_brown_m'"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa, sigma_1: 1 mm}\n").find("expected a pressure"),
+            std::string::npos);
+  EXPECT_NE(error("triaxial: {sigma_3: 5 MPa, sigma_2: 1 MPa, sigma_1: 169 MPa}\n")
+                .find("'triaxial.sigma_2'"),
+            std::string::npos);
+  EXPECT_NE(error("tolerance: {sigma_1: 5 %}\n").find("'tolerance.sigma_1'"), std::string::npos);
 }

@@ -90,3 +90,5 @@
 - {kind: stl, file: stl/quad_facet.stl, expect: "STL facets are triangles"}
 - {kind: stl, file: stl/empty.stl, expect: "the STL file is empty"}
 - {kind: stl, file: stl/garbage.stl, expect: "not an STL file"}
+- {kind: target, file: target/triaxial_sigma_1_below_unconfined.yaml, expect: "must exceed target.sigma_c + sigma_3"}
+- {kind: target, file: target/triaxial_two_forms.yaml, expect: "give exactly one of sigma_1"}
