@@ -6,6 +6,7 @@
 
 #include "calibrate/calibration.hpp"
 #include "calibrate/journal.hpp"
+#include "calibrate/params_file.hpp"
 #include "calibrate/response_model.hpp"
 #include "test_helpers.hpp"
 
@@ -278,4 +279,46 @@ TEST(Calibration, BadTargetsExitWithCode2AndWriteNothing) {
     EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.target;
   }
+}
+
+// A PARAMS.yaml with a triaxial target gives `rockdem verify` back the confined test it was
+// verified with: sigma_3, the target sigma_1 and its m, the tolerance and the stop fraction.
+TEST(ParamsFile, TriaxialTargetSurvivesWriteAndRead) {
+  CalibrationTarget target;
+  target.rock = "five";
+  target.E = 18.69e9;
+  target.nu = 0.23;
+  target.sigma_c = 127e6;
+  target.sigma_t = 12e6;
+  target.density = 2500;
+  target.triaxial = {5e6, 169.0853e6, 17.0};
+  target.tolerance.sigma_1 = 0.07;
+  CalibrationOptions options = small_calibration(10, 1001);
+  options.setup.confining_stress = 5e6;
+  options.setup.triaxial_stop_fraction = 0.85;
+  CalibrationOutcome outcome;
+  outcome.status = CalibrationStatus::kUnreachable;
+  outcome.micro = {5e7, 1.5e7, 100.0, 200.0, 0.5};
+  outcome.verified.sigma_1 = statistic_of({221e6});
+  const auto dir = ts::scratch("params-triaxial");
+  const std::string path = (dir / "params.yaml").string();
+  write_params(path, target, options, outcome, {"t.yaml", "calibrate t.yaml", 1, 1.0});
+  const ParamsFile back = read_params(rockdem::io::ConfigNode::load_file(path));
+  EXPECT_DOUBLE_EQ(back.setup.confining_stress, 5e6);
+  EXPECT_DOUBLE_EQ(back.setup.triaxial_stop_fraction, 0.85);
+  EXPECT_DOUBLE_EQ(back.target.triaxial.sigma_3, 5e6);
+  EXPECT_DOUBLE_EQ(back.target.triaxial.sigma_1, 169.0853e6);
+  EXPECT_DOUBLE_EQ(back.target.triaxial.hoek_brown_m, 17.0);
+  EXPECT_DOUBLE_EQ(back.target.tolerance.sigma_1, 0.07);
+  const YAML::Node yaml = YAML::LoadFile(path);
+  EXPECT_DOUBLE_EQ(yaml["achieved"]["sigma_1"]["values"][0].as<double>(), 221.0);
+  EXPECT_NEAR(yaml["errors"]["sigma_1"].as<double>(), 221.0 / 169.0853 - 1.0, 1e-12);
+  // Without a triaxial target the file has none of it, and verify runs no prism.
+  const std::string plain = (dir / "plain.yaml").string();
+  CalibrationTarget four = target;
+  four.triaxial = {};
+  write_params(plain, four, small_calibration(10, 1001), outcome,
+               {"t.yaml", "calibrate t.yaml", 1, 1.0});
+  EXPECT_FALSE(YAML::LoadFile(plain)["triaxial"]);
+  EXPECT_EQ(read_params(rockdem::io::ConfigNode::load_file(plain)).setup.confining_stress, 0.0);
 }
