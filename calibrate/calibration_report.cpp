@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "calibrate/hoek_brown.hpp"
 #include "io/atomic_file.hpp"
 #include "io/plot.hpp"
 
@@ -121,6 +122,14 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
         g.triaxial.sigma_3 / 1e6, g.triaxial.sigma_1 / 1e6, a.sigma_1.mean / 1e6,
         a.sigma_1.std / 1e6, 100 * o.error_sigma_1, 100 * g.tolerance.sigma_1);
   md << "\n";
+  if (g.triaxial.active())
+    md << line(
+        "The verified means give Hoek–Brown m = %.3g (intact, from σc and σ1), against "
+        "%.3g for the target's σc and σ1. The triaxial prisms are the UCS cylinder's "
+        "diameter wide and its height tall, confined by servo walls "
+        "(docs/laboratory.md, \"Triaxial\").\n\n",
+        hoek_brown_m(a.sigma_c.mean, g.triaxial.sigma_3, a.sigma_1.mean),
+        hoek_brown_m(g.sigma_c, g.triaxial.sigma_3, g.triaxial.sigma_1));
   md << line(
       "Micro-parameters: k_n = %.4g N/m, k_T = %.4g N/m (k_T/k_n = %.4f), R_n = %.4g N, "
       "R_T = %.4g N (R_T/R_n = %.3f), friction %.2f.\n\n",
