@@ -590,19 +590,24 @@ void Driver::finish_verification() {
 bool Driver::describe_triaxial_miss() {
   const TriaxialTarget& t = g_.triaxial;
   if (!t.active() || std::abs(o_.error_sigma_1) <= g_.tolerance.sigma_1) return false;
-  const double m = hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean);
+  // The confinement gain (sigma_1 - sigma_c) / sigma_3 is scale-free: it says whether the rock
+  // gains too much or too little from confinement, whatever its sigma_c.
+  const double gain = (o_.verified.sigma_1.mean - o_.verified.sigma_c.mean) / t.sigma_3;
+  const double target_gain = (t.sigma_1 - g_.sigma_c) / t.sigma_3;
   o_.unmet.push_back(format(
       "sigma_1 at sigma_3 = %.4g MPa: %.4g MPa verified against %.4g MPa (%+.1f %%, tolerance "
-      "%.1f %%; Hoek-Brown m %.3g with the verified sigma_c); friction and rolling_friction, "
-      "which set it, are not searched",
+      "%.1f %%); confinement gain (sigma_1 - sigma_c)/sigma_3 %.3g against %.3g, Hoek-Brown m "
+      "%.3g against %.3g; friction and rolling_friction, which set it, are not searched",
       t.sigma_3 / 1e6, o_.verified.sigma_1.mean / 1e6, t.sigma_1 / 1e6, 100.0 * o_.error_sigma_1,
-      100.0 * g_.tolerance.sigma_1, m));
-  const std::string direction = o_.error_sigma_1 > 0.0 ? "lower" : "raise";
-  const std::string triaxial_option =
-      direction + " rolling_friction (or friction) in TARGET.yaml and calibrate again: on the " +
-      "slit sandstone, rolling_friction 1 -> 0.25 lowered sigma_1 at 5 MPa from 221 to 189 MPa, " +
-      "and sigma_c and nu move with it (docs/calibration.md, \"Triaxial target\")";
-  o_.suggestion = o_.suggestion.empty() ? triaxial_option : o_.suggestion + "; " + triaxial_option;
+      100.0 * g_.tolerance.sigma_1, gain, target_gain,
+      hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean),
+      hoek_brown_m(g_.sigma_c, t.sigma_3, t.sigma_1)));
+  const std::string option =
+      std::string(gain > target_gain ? "lower" : "raise") +
+      " friction or rolling_friction in TARGET.yaml and calibrate again: on the slit sandstone, "
+      "friction 1 -> 0.5 took the gain from 17.8 to 10.7 and rolling_friction 1 -> 0 to 13.7, "
+      "while sigma_c/sigma_t and nu moved with them (docs/calibration.md, \"Triaxial target\")";
+  o_.suggestion = o_.suggestion.empty() ? option : o_.suggestion + "; " + option;
   return true;
 }
 

@@ -159,7 +159,7 @@ TEST(Calibration, RoundTripRecoversPickedMicroParametersAndChecksAConfinedStreng
   EXPECT_NEAR(missed.error_sigma_1, met.verified.sigma_1.mean / five.triaxial.sigma_1 - 1.0, 1e-12);
   ASSERT_FALSE(missed.unmet.empty());
   EXPECT_NE(missed.unmet.back().find("sigma_1 at sigma_3"), std::string::npos);
-  EXPECT_NE(missed.suggestion.find("raise rolling_friction"), std::string::npos);
+  EXPECT_NE(missed.suggestion.find("raise friction or rolling_friction"), std::string::npos);
   EXPECT_EQ(missed.micro.R_n, out.micro.R_n);
 }
 
