@@ -132,9 +132,9 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
         hoek_brown_m(g.sigma_c, g.triaxial.sigma_3, g.triaxial.sigma_1));
   md << line(
       "Micro-parameters: k_n = %.4g N/m, k_T = %.4g N/m (k_T/k_n = %.4f), R_n = %.4g N, "
-      "R_T = %.4g N (R_T/R_n = %.3f), friction %.2f.\n\n",
+      "R_T = %.4g N (R_T/R_n = %.3f), friction %.2f, rolling resistance %.2f.\n\n",
       o.micro.k_n, o.micro.k_T, o.point.stiffness_ratio, o.micro.R_n, o.micro.R_T,
-      o.point.strength_ratio, o.micro.friction);
+      o.point.strength_ratio, o.micro.friction, opt.setup.rolling_friction);
   if (!o.unmet.empty()) {
     md << "**Unreachable with this contact model and these fixed options.** The parameters above "
           "are the closest point (weighted least squares of the relative errors). Unmet:\n\n";
@@ -143,8 +143,10 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
     if (!o.undetermined.empty()) md << "**Near-tie.** " << o.undetermined << ".\n\n";
   }
   const int discs = opt.setup.discs_per_packing;
-  const std::string each = discs > 1 ? line("UCS + %d Brazilian discs each, σt their mean", discs)
-                                     : "UCS + Brazilian each";
+  std::string each = discs > 1 ? line("UCS + %d Brazilian discs each, σt their mean", discs)
+                               : "UCS + Brazilian each";
+  if (g.triaxial.active())
+    each += line(", and a prism confined at %.3g MPa", g.triaxial.sigma_3 / 1e6);
   md << line(
       "Cost: %d elastic probes, %d strength probes and %d verification runs (%s): %d laboratory "
       "tests, %.0f s of DEM time summed over the tests (%d of them simulated by the last "
@@ -180,7 +182,10 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
   for (auto seed : opt.verify_seeds) {
     const std::string base = opt.output_dir + "/seed" + std::to_string(seed);
     md << "Seed " << seed << ": ![UCS](" << relative(base + "_ucs_curve.png", report_path)
-       << ") ![Brazilian](" << relative(base + "_brazilian_curve.png", report_path) << ")\n\n";
+       << ") ![Brazilian](" << relative(base + "_brazilian_curve.png", report_path) << ")";
+    if (g.triaxial.active())
+      md << " ![triaxial](" << relative(base + "_triaxial_curve.png", report_path) << ")";
+    md << "\n\n";
   }
   io::write_file_atomically(report_path, md.str());
 }
