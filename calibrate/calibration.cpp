@@ -691,7 +691,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
           "verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
           "MPa%s (%s %.1f s)",
           static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
-          v.sigma_t / 1e6, confined.c_str(), v.from_journal ? "journal," : "ran", v.seconds));
+          v.sigma_t / 1e6, confined.c_str(), v.from_journal() ? "journal," : "ran", v.seconds));
     }
   });
   std::vector<double> E, nu, c, t, confined;

@@ -134,7 +134,6 @@ void run_verification_triaxial(const CalibrationSetup& s, const MicroParameters&
   out.sigma_1 = confined.sigma_1;
   const double seconds = confined.wall_seconds + confined.setup_seconds;
   out.seconds += seconds;
-  out.from_journal = false;
   out.tests_run += 1;
   journal.record(key, {out.sigma_1, seconds});
 }
@@ -147,14 +146,17 @@ VerificationResult run_verification(const CalibrationSetup& s, const MicroParame
   const std::string key = "verify" + probe_key(s, m, seed, ProbeKind::kStrength).substr(8);
   VerificationResult out;
   if (const auto v = journal.find(key); v && v->size() == 5) {
-    out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], 0.0, (*v)[4], true, 0};
+    out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], 0.0, (*v)[4], 0};
   } else {
     const LabResult ucs = run_verification_test(s, m, seed, LabTest::kUcs, output_stem);
     const DiscMean discs = run_discs(s, m, seed, ProbeKind::kVerify, output_stem);
-    out = {ucs.E,       ucs.nu,
-           ucs.sigma_c, discs.sigma_t,
-           0.0,         ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
-           false,       s.tests_per_full_run()};
+    out = {ucs.E,
+           ucs.nu,
+           ucs.sigma_c,
+           discs.sigma_t,
+           0.0,
+           ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
+           s.tests_per_full_run()};
     journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds});
   }
   if (s.confining_stress > 0.0) run_verification_triaxial(s, m, seed, journal, output_stem, out);

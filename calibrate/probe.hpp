@@ -35,8 +35,8 @@ struct VerificationResult {
   double E = 0, nu = 0, sigma_c = 0, sigma_t = 0;  ///< [Pa], [-]
   double sigma_1 = 0;  ///< the triaxial test's peak axial stress [Pa]; 0 when none ran
   double seconds = 0;
-  bool from_journal = false;  ///< every test of it read back from the journal
-  int tests_run = 0;          ///< laboratory tests simulated for it (0 if all journaled)
+  int tests_run = 0;  ///< laboratory tests simulated for it (0 if all journaled)
+  bool from_journal() const { return tests_run == 0; }  ///< every test read back
 };
 
 /// The full UCS and Brazilian tests (ProbeKind::kVerify) with micro-parameters `micro`, and

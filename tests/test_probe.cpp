@@ -82,10 +82,12 @@ TEST(Probe, VerificationAveragesTheDiscsAndWritesEachOne) {
       calibrate::run_verification(three, kMicro, kSeed, journal, (dir / "seed3").string());
   const double mean = mean_of_discs(three, calibrate::ProbeKind::kVerify);
   EXPECT_NEAR(v.sigma_t, mean, 1e-12 * mean);
+  EXPECT_EQ(v.tests_run, 4);  // the UCS and three discs
   EXPECT_TRUE(std::filesystem::exists(dir / "seed3_brazilian.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir / "seed3_brazilian_disc3.yaml"));
   EXPECT_FALSE(std::filesystem::exists(dir / "seed3_brazilian_disc4.yaml"));
   const auto again = calibrate::run_verification(three, kMicro, kSeed, journal);
-  EXPECT_TRUE(again.from_journal);
+  EXPECT_TRUE(again.from_journal());
+  EXPECT_EQ(again.tests_run, 0);
   EXPECT_EQ(again.sigma_t, v.sigma_t);
 }
