@@ -151,16 +151,21 @@ int run_verify(const CommandLine& cl) {
                                  : cl.output;
   Journal journal("");
   const bool tty = ::isatty(2);
-  const Achieved a = verify(params.setup, params.micro, seeds, journal, nullptr, nullptr,
-                            [tty](const std::string& line) {
-                              if (tty) std::fprintf(stderr, "%s\n", line.c_str());
-                            });
+  // Each test's result and curve go next to the report, as `calibrate` writes its own.
+  const std::string runs = stem(output) + "_runs";
+  fs::create_directories(runs);
+  const Achieved a = verify(
+      params.setup, params.micro, seeds, journal, nullptr, nullptr,
+      [tty](const std::string& line) {
+        if (tty) std::fprintf(stderr, "%s\n", line.c_str());
+      },
+      runs);
   const bool within = within_tolerance(params.target, a);
   io::write_file_atomically(output, verify_report_yaml(params, a, seeds, within));
   std::printf("%s: %s on %zu fresh packings\n", params.rock.c_str(),
               within ? "within tolerance" : "OUTSIDE tolerance", seeds.size());
   print_table(params.target, a);
-  std::printf("report: %s\n", output.c_str());
+  std::printf("report: %s (each test's result and curve in %s)\n", output.c_str(), runs.c_str());
   return within ? 0 : 3;
 }
 

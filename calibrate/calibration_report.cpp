@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "calibrate/hoek_brown.hpp"
 #include "io/atomic_file.hpp"
@@ -74,6 +76,14 @@ std::string relative(const std::string& path, const std::string& base) {
   return fs::relative(path, fs::path(base).parent_path().empty() ? fs::path(".")
                                                                  : fs::path(base).parent_path())
       .string();
+}
+
+// A Markdown image of a verification test's curve, or a note when the PNG is not on disk.
+std::string curve_link(const char* title, const std::string& png, const std::string& report_path,
+                       int* missing) {
+  if (fs::exists(png)) return line(" ![%s](%s)", title, relative(png, report_path).c_str());
+  ++*missing;
+  return line(" (%s: no curve)", title);
 }
 
 }  // namespace
@@ -179,14 +189,24 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.compressive).c_str(),
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.tensile).c_str());
   md << "\n## Verification tests (fresh packings)\n\n";
+  int missing = 0;
   for (auto seed : opt.verify_seeds) {
     const std::string base = opt.output_dir + "/seed" + std::to_string(seed);
-    md << "Seed " << seed << ": ![UCS](" << relative(base + "_ucs_curve.png", report_path)
-       << ") ![Brazilian](" << relative(base + "_brazilian_curve.png", report_path) << ")";
-    if (g.triaxial.active())
-      md << " ![triaxial](" << relative(base + "_triaxial_curve.png", report_path) << ")";
+    md << "Seed " << seed << ":";
+    std::vector<std::pair<const char*, const char*>> tests{{"UCS", "ucs"},
+                                                           {"Brazilian", "brazilian"}};
+    if (g.triaxial.active()) tests.push_back({"triaxial", "triaxial"});
+    for (const auto& [title, name] : tests)
+      md << curve_link(title, base + "_" + name + "_curve.png", report_path, &missing);
     md << "\n\n";
   }
+  if (missing > 0)
+    md << line(
+        "%d curves are missing: those tests were read back from the journal "
+        "(PARAMS.yaml.journal), which keeps their results but not their curves, and no earlier "
+        "run left them in %s. `rockdem verify PARAMS.yaml -o REPORT.yaml` reruns the tests and "
+        "draws their curves in REPORT_runs/.\n\n",
+        missing, opt.output_dir.c_str());
   io::write_file_atomically(report_path, md.str());
 }
 

@@ -48,6 +48,11 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
     const auto r = ts::run_rockdem("verify " + entry.path().string() + " --seeds 1 -o " +
                                    report.string() + " --threads 1");
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+    // Each rerun test leaves its curve next to the report.
+    for (const char* test : {"ucs", "brazilian"})
+      EXPECT_TRUE(
+          fs::exists(dir / "report_runs" / ("seed1001_" + std::string(test) + "_curve.png")))
+          << test;
     const YAML::Node stored = YAML::LoadFile(entry.path().string())["achieved"];
     const YAML::Node rerun = YAML::LoadFile(report.string())["achieved"];
     for (const char* key : {"E", "nu", "sigma_c", "sigma_t", "sigma_1"}) {
