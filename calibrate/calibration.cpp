@@ -613,11 +613,17 @@ bool Driver::describe_triaxial_miss() {
       100.0 * g_.tolerance.sigma_1, gain, target_gain,
       hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean),
       hoek_brown_m(g_.sigma_c, t.sigma_3, t.sigma_1)));
-  const std::string option =
+  std::string option =
       std::string(gain > target_gain ? "lower" : "raise") +
       " friction or rolling_friction in TARGET.yaml and calibrate again: on the slit sandstone, "
       "friction 1 -> 0.5 took the gain from 17.8 to 10.7 and rolling_friction 1 -> 0 to 13.7, "
-      "while sigma_c/sigma_t and nu moved with them (docs/calibration.md, \"Triaxial target\")";
+      "while sigma_c/sigma_t and nu moved with them";
+  // The bonding gap moved the gain at a nearly constant strength ratio, down to a gap of 0.6.
+  if (opt_.setup.slit_fraction > 0.0)
+    option += std::string(gain > target_gain ? "; a smaller" : "; a larger") +
+              " bond_gap also moves it the same way (0.8 -> 0.6: 17.8 -> 14.0 at sigma_c/sigma_t "
+              "11.1 -> 10.6, nu 0.234 -> 0.254)";
+  option += " (docs/calibration.md, \"Triaxial target\")";
   o_.suggestion = o_.suggestion.empty() ? option : o_.suggestion + "; " + option;
   return true;
 }
