@@ -164,10 +164,9 @@ TEST(Calibration, RoundTripRecoversPickedMicroParametersAndChecksAConfinedStreng
 }
 
 // Screening: the elastic search, the two initial strength probes and the screening probe of
-// the first proposal run on the first of two fitting packings, the strength rounds on both.
-// The pick is recovered as without screening, the probes ran where they should, and the
-// screening packing's draw was measured in pairs (packing 7 alone differs from the mean of 7
-// and 9) and applied. Same small specimens and
+// the first proposal run on the first of two fitting packings, the strength rounds on both. The pick is recovered as without screening,
+// the probes ran where they should, and the screening packing's draw was measured in pairs
+// (packing 7 alone differs from the mean of 7 and 9) and applied. Same small specimens and
 // rate as the round trip; truth and verification on the fitting packings, as there.
 TEST(Calibration, ScreeningOnOnePackingRecoversPickedMicroParameters) {
   CalibrationOptions options = small_calibration(10, 7);
