@@ -440,17 +440,6 @@ bool Driver::strength_phase() {
   for (double q : {1.0, 3.0}) spread.push_back(first_guess({s, q, g_.friction}));
   probe_all(spread, ProbeKind::kStrength, 0, true);
   refit();
-  // The two initial probes leave the curves' shape and stretch exponent at their defaults, so
-  // the first proposal tends to miss (both slit rocks by 1-2 tolerances). With screening, that
-  // proposal is probed on the screening packings first: a few runs instead of a round on
-  // every packing, and the curves refitted through it lead the first full round.
-  if (screening()) {
-    const Proposal p = propose(o_, g_, opt_, true);
-    probe_all({micro_at(p.point, p.k_n, p.rho)}, ProbeKind::kStrength, 0, true);
-    refit();
-    say(format("strength screening probe: s = %.4f, q = %.3f on %zu packings",
-               p.point.stiffness_ratio, p.point.strength_ratio, screening_count()));
-  }
   double best = 1e300;
   const double r = opt_.setup.radius;
   for (int round = 1; round <= opt_.max_strength_rounds; ++round) {

@@ -163,8 +163,8 @@ TEST(Calibration, RoundTripRecoversPickedMicroParametersAndChecksAConfinedStreng
   EXPECT_EQ(missed.micro.R_n, out.micro.R_n);
 }
 
-// Screening: the elastic search, the two initial strength probes and the screening probe of
-// the first proposal run on the first of two fitting packings, the strength rounds on both. The pick is recovered as without screening,
+// Screening: the elastic search and the two initial strength probes run on the first of two
+// fitting packings, the strength rounds on both. The pick is recovered as without screening,
 // the probes ran where they should, and the screening packing's draw was measured in pairs
 // (packing 7 alone differs from the mean of 7 and 9) and applied. Same small specimens and
 // rate as the round trip; truth and verification on the fitting packings, as there.
@@ -199,7 +199,7 @@ TEST(Calibration, ScreeningOnOnePackingRecoversPickedMicroParameters) {
     }
   }
   EXPECT_EQ(out.elastic_runs, elastic);
-  EXPECT_EQ(screened_strength, 3);
+  EXPECT_EQ(screened_strength, 2);
   EXPECT_GE(full_strength, 1);
   EXPECT_EQ(out.strength_runs, screened_strength + 2 * full_strength);
   EXPECT_EQ(out.fitted.sigma_c.n, 2);  // the result's own probe ran on both packings
