@@ -106,4 +106,19 @@ TEST(Resume, CalibrationKilledAtSeveralPointsEndsWithTheSameParameterFile) {
     ++resumptions;
   EXPECT_GE(resumptions, 2u) << "a resumed calibration appends to the log it continues";
   EXPECT_EQ(comparable(dir / "a" / "p.yaml"), comparable(out));
+
+  // The journal keeps results, not curves: a copy of it in a fresh folder gives the same file,
+  // and a report that says which curves it could not link, where the first run linked them.
+  fs::create_directories(dir / "c");
+  fs::copy_file(dir / "a" / "p.yaml.journal", dir / "c" / "p.yaml.journal");
+  const auto copied =
+      ts::run_rockdem("calibrate " + target + " -o " + (dir / "c" / "p.yaml").string());
+  ASSERT_EQ(copied.exit_code, whole.exit_code) << copied.output;
+  EXPECT_EQ(comparable(dir / "a" / "p.yaml"), comparable(dir / "c" / "p.yaml"));
+  const std::string first = ts::read_text(dir / "a" / "p_report.md");
+  const std::string again = ts::read_text(dir / "c" / "p_report.md");
+  EXPECT_NE(first.find("_ucs_curve.png)"), std::string::npos) << first;
+  EXPECT_EQ(first.find("no curve"), std::string::npos) << first;
+  EXPECT_NE(again.find("(UCS: no curve)"), std::string::npos) << again;
+  EXPECT_NE(again.find("curves are missing"), std::string::npos) << again;
 }
