@@ -704,9 +704,11 @@ void Simulation::compute_tool_forces() {
     auto& at = boundary_scratch_.at;
     auto& slip = boundary_scratch_.slip;
     auto& touching = boundary_scratch_.touching;
+    auto& overlap = boundary_scratch_.overlap;
     on_sphere.assign(n, Vec3::Zero());
     at.assign(n, Vec3::Zero());
     slip.assign(n, 0.0);
+    overlap.assign(n, 0.0);
     touching.assign(n, 0);
 #pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
     for (long c = 0; c < n; ++c) {
@@ -731,6 +733,7 @@ void Simulation::compute_tool_forces() {
       on_sphere[c] = r.force_on_i;
       at[c] = g.point;
       slip[c] = r.slip_work;
+      overlap[c] = g.overlap;
       touching[c] = 1;
       p.force[a] += r.force_on_i;
       p.torque[a] += g.distance * k.normal.cross(r.force_on_i);
@@ -744,6 +747,8 @@ void Simulation::compute_tool_forces() {
       count += touching[c];
       // Power the tool puts into the spheres at its contact points.
       if (touching[c]) t.work += on_sphere[c].dot(t.velocity_at(at[c])) * dt;
+      const int a = t.candidates[c];
+      if (overlap[c] > kToolOverlapLimit * p.radius[a]) report_tool_penetration(t, a, overlap[c]);
     }
     t.reaction = reaction;
     t.moment = moment;
@@ -899,6 +904,22 @@ class PassClock {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 }  // namespace
+
+void Simulation::report_tool_penetration(const Tool& t, int sphere, double overlap) const {
+  const auto& p = particles_;
+  std::ostringstream s;
+  s << "instability at step " << steps_ << " (t = " << time_ << " s): particle " << sphere << " is "
+    << overlap * 1e3 << " mm deep in the tool, " << 100.0 * overlap / p.radius[sphere]
+    << " % of its radius (limit " << 100.0 * kToolOverlapLimit << " %; position "
+    << p.position[sphere].transpose()
+    << "). The rock resists the tool's prescribed motion beyond what the tool's contact "
+       "stiffness ("
+    << t.stiffness
+    << " N/m) holds; a deeper sphere would be pushed out through the tool. Likely cause: a "
+       "rock too strong under confinement for this depth; raise tool.stiffness (for example "
+       "to 10 times the rock's k_n) or lower the depth.";
+  throw InstabilityError(s.str());
+}
 
 void Simulation::report_fast_tool(const Tool& t, double travel) const {
   const double speed = t.velocity.norm();

@@ -270,10 +270,14 @@ class Simulation {
   // passes allocate nothing once their candidate lists have reached full size.
   struct BoundaryScratch {
     std::vector<Vec3> on_sphere, at;
-    std::vector<double> slip;
+    std::vector<double> slip, overlap;
     std::vector<unsigned char> touching;
   };
   BoundaryScratch boundary_scratch_;
+  // A sphere this deep in a tool (a fraction of its radius) is past what the linear contact
+  // represents: its centre nears the surface and the closest facet can flip the normal.
+  static constexpr double kToolOverlapLimit = 0.5;
+  void report_tool_penetration(const Tool& t, int sphere, double overlap) const;
 
   struct Anchors {
     std::vector<int> sphere;

@@ -212,6 +212,35 @@ TEST(ToolContact, TooFastToolStopsTheRunWithAMessage) {
   }
 }
 
+TEST(ToolContact, SphereHalfARadiusDeepInTheToolStopsTheRunWithAMessage) {
+  // A held sphere on the top face, the tool driven up into it: the overlap grows by 0.1 % of
+  // the radius a step, and the run stops once it passes half the radius, not before.
+  const double a = 10 * kRadius;
+  Particles p;
+  p.add(Vec3(0.5 * a, 0.5 * a, a + kRadius), kRadius, kDensity);
+  p.fixed = {1};
+  SimulationOptions o = options();
+  o.fixed_time_step = 1e-4;
+  Simulation s(std::move(p), o);
+  Tool t = cube_tool(kKn, 0.5);
+  t.velocity = Vec3(0, 0, 1e-3 * kRadius / o.fixed_time_step);
+  s.add_tool(t);
+  double deepest = 0.0;
+  try {
+    for (int n = 0; n < 1000; ++n) {
+      s.step();
+      deepest = std::max(deepest, s.particles().force[0].z() / kKn);
+    }
+    FAIL() << "no error";
+  } catch (const InstabilityError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("deep in the tool"), std::string::npos) << what;
+    EXPECT_NE(what.find("raise tool.stiffness"), std::string::npos) << what;
+  }
+  EXPECT_GT(deepest, 0.49 * kRadius);
+  EXPECT_LE(deepest, 0.5 * kRadius);
+}
+
 TEST(ToolKinematics, RotatingToolMovesItsSurfaceRigidlyAboutThePivot) {
   // A drum pick: pivot at the drum centre, a quarter turn in (pi/2)/omega.
   Particles p;
