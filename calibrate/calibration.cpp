@@ -594,22 +594,23 @@ bool Driver::describe_triaxial_miss() {
   // gains too much or too little from confinement, whatever its sigma_c.
   const double gain = (o_.verified.sigma_1.mean - o_.verified.sigma_c.mean) / t.sigma_3;
   const double target_gain = (t.sigma_1 - g_.sigma_c) / t.sigma_3;
+  const bool too_strong = gain > target_gain;
   o_.unmet.push_back(format(
       "sigma_1 at sigma_3 = %.4g MPa: %.4g MPa verified against %.4g MPa (%+.1f %%, tolerance "
       "%.1f %%); confinement gain (sigma_1 - sigma_c)/sigma_3 %.3g against %.3g, Hoek-Brown m "
-      "%.3g against %.3g; friction and rolling_friction, which set it, are not searched",
+      "%.3g against %.3g; friction, rolling_friction and bond_gap, which set it, are not searched",
       t.sigma_3 / 1e6, o_.verified.sigma_1.mean / 1e6, t.sigma_1 / 1e6, 100.0 * o_.error_sigma_1,
       100.0 * g_.tolerance.sigma_1, gain, target_gain,
       hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean),
       hoek_brown_m(g_.sigma_c, t.sigma_3, t.sigma_1)));
   std::string option =
-      std::string(gain > target_gain ? "lower" : "raise") +
+      std::string(too_strong ? "lower" : "raise") +
       " friction or rolling_friction in TARGET.yaml and calibrate again: on the slit sandstone, "
       "friction 1 -> 0.5 took the gain from 17.8 to 10.7 and rolling_friction 1 -> 0 to 13.7, "
       "while sigma_c/sigma_t and nu moved with them";
   // The bonding gap moved the gain at a nearly constant strength ratio, down to a gap of 0.6.
   if (opt_.setup.slit_fraction > 0.0)
-    option += std::string(gain > target_gain ? "; a smaller" : "; a larger") +
+    option += std::string(too_strong ? "; a smaller" : "; a larger") +
               " bond_gap also moves it the same way (0.8 -> 0.6: 17.8 -> 14.0 at sigma_c/sigma_t "
               "11.1 -> 10.6, nu 0.234 -> 0.254)";
   option += " (docs/calibration.md, \"Triaxial target\")";

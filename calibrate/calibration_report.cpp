@@ -189,13 +189,13 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.compressive).c_str(),
                p.kind == ProbeKind::kElastic ? "–" : line("%.4f", p.mean.tensile).c_str());
   md << "\n## Verification tests (fresh packings)\n\n";
+  std::vector<std::pair<const char*, const char*>> tests{{"UCS", "ucs"},
+                                                         {"Brazilian", "brazilian"}};
+  if (g.triaxial.active()) tests.push_back({"triaxial", "triaxial"});
   int missing = 0;
   for (auto seed : opt.verify_seeds) {
     const std::string base = opt.output_dir + "/seed" + std::to_string(seed);
     md << "Seed " << seed << ":";
-    std::vector<std::pair<const char*, const char*>> tests{{"UCS", "ucs"},
-                                                           {"Brazilian", "brazilian"}};
-    if (g.triaxial.active()) tests.push_back({"triaxial", "triaxial"});
     for (const auto& [title, name] : tests)
       md << curve_link(title, base + "_" + name + "_curve.png", report_path, &missing);
     md << "\n\n";
