@@ -56,7 +56,7 @@ verification:
   seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015, 1016]
 unreachable:
   unmet:
-    - "sigma_1 at sigma_3 = 5 MPa: 215.5 MPa verified against 169.1 MPa (+27.4 %, tolerance 5.0 %); confinement gain (sigma_1 - sigma_c)/sigma_3 17.4 against 8.42, Hoek-Brown m 43.3 against 17; friction and rolling_friction, which set it, are not searched"
+    - "sigma_1 at sigma_3 = 5 MPa: 215.5 MPa verified against 169.1 MPa (+27.4 %, tolerance 5.0 %); confinement gain (sigma_1 - sigma_c)/sigma_3 17.4 against 8.42, Hoek-Brown m 43.3 against 17; friction, rolling_friction and bond_gap, which set it, are not searched"
   closest_point: "the material above: the weighted least-squares compromise"
   model_option: "lower friction or rolling_friction in TARGET.yaml and calibrate again: on the slit sandstone, friction 1 -> 0.5 took the gain from 17.8 to 10.7 and rolling_friction 1 -> 0 to 13.7, while sigma_c/sigma_t and nu moved with them; a smaller bond_gap also moves it the same way (0.8 -> 0.6: 17.8 -> 14.0 at sigma_c/sigma_t 11.1 -> 10.6, nu 0.234 -> 0.254) (docs/calibration.md, \"Triaxial target\")"
 cost:
@@ -68,12 +68,12 @@ cost:
   simulated_now: 0  # of those, simulated by this invocation
   read_from_journal: 100
   dem_seconds: 16010.142086647  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 0.077315974999999995  # this invocation
+  wall_seconds: 0.011625979999999999  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: fdd49eb
-  date: 2026-12-21T11:23:22Z
+  commit: 4bb2cce
+  date: 2026-12-21T12:04:43Z
   target_file: data/targets/sandstone_slit_triaxial.yaml
   command: build/rockdem calibrate data/targets/sandstone_slit_triaxial.yaml -o results/slit_triaxial/params.yaml --threads 2
   inputs:
