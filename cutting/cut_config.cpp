@@ -106,14 +106,15 @@ void check_block_memory(const ConfigNode& root, const CutConfig& c) {
 
 ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m) {
   const ConfigNode t = root.section("tool");
-  t.allow_keys({"type", "friction", "stiffness", "file", "scale", "cone_angle", "tip_radius",
-                "insert_diameter", "insert_length", "shank_diameter", "shank_length", "diameter",
-                "tip_width", "edge_radius", "flank_angle", "hub_width", "segments"});
+  t.allow_keys({"type", "friction", "stiffness", "overlap_limit", "file", "scale", "cone_angle",
+                "tip_radius", "insert_diameter", "insert_length", "shank_diameter", "shank_length",
+                "diameter", "tip_width", "edge_radius", "flank_angle", "hub_width", "segments"});
   ToolConfig c;
   const std::string type = t.text("type", {"pick", "disc", "stl"});
   c.kind = type == "pick" ? ToolKind::kPick : type == "disc" ? ToolKind::kDisc : ToolKind::kStl;
   c.friction = t.number("friction", Range::closed(0.0, 10.0), 0.3);
   c.stiffness = t.quantity("stiffness", dim::kStiffness, Range::positive(), m.k_n);
+  c.overlap_limit = t.number("overlap_limit", Range{0.0, 1.0, true, false}, c.overlap_limit);
   auto& p = c.pick;
   auto& d = c.disc;
   switch (c.kind) {

@@ -67,6 +67,8 @@ struct ToolConfig {
   kernel::TriangleMesh stl_mesh;  ///< kStl: the file's mesh, read and checked with the config [m]
   double friction = 0.3;          ///< tool-rock Coulomb coefficient [-]
   double stiffness = 0;           ///< tool-sphere normal stiffness [N/m]; default the rock's k_n
+  /// Deepest sphere overlap the run tolerates, a fraction of the sphere's radius [-], (0, 1].
+  double overlap_limit = 0.5;
 };
 
 struct MotionConfig {

@@ -221,6 +221,11 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
   }
   y << YAML::Key << "specific_energy" << YAML::Value << r.specific_energy
     << YAML::Comment("J/m^3: tool work / detached rock volume, all passes");
+  y << YAML::Key << "tool_contact" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "stiffness" << YAML::Value << c.tool.stiffness << YAML::Key << "deepest_overlap"
+    << YAML::Value << r.deepest_tool_overlap << YAML::Key << "overlap_limit" << YAML::Value
+    << c.tool.overlap_limit << YAML::EndMap
+    << YAML::Comment("N/m; overlaps as fractions of a sphere radius, the whole run");
   y << YAML::Key << "broken_bonds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "tensile" << YAML::Value << r.tensile << YAML::Key << "shear" << YAML::Value << r.shear
     << YAML::EndMap;
@@ -325,7 +330,9 @@ std::string summarize_cut(const CutConfig& c, const CutResult& r) {
       << " kN, F_r = " << a.csm_rolling / 1e3 << " kN\n";
   s << "cut: specific energy " << r.specific_energy / 1e6 << " MJ/m^3, " << r.chips.chips.size()
     << " chips (largest " << (r.chips.chips.empty() ? 0 : r.chips.chips.front().particles)
-    << " spheres), " << r.tensile + r.shear << " broken bonds\n";
+    << " spheres), " << r.tensile + r.shear << " broken bonds; deepest sphere in the tool "
+    << 100.0 * r.deepest_tool_overlap << " % of its radius (limit " << 100.0 * c.tool.overlap_limit
+    << " %)\n";
   if (r.damage.breaks > 0)
     s << "cut: damage within " << r.damage.lateral_max * 1e3 << " mm of the track and "
       << r.damage.depth_max * 1e3 << " mm deep; " << r.damage.side_clearance * 1e3

@@ -372,6 +372,7 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   r.pass_seconds = sim.pass_seconds();
   r.loop_seconds = seconds_since(run_start);
   const double work = sim.tool(scene.tool).work;
+  r.deepest_tool_overlap = sim.tool(scene.tool).deepest_overlap;
   r.specific_energy = r.chips.detached_volume > 0.0 ? work / r.chips.detached_volume : 0.0;
   return r;
 }

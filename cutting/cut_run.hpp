@@ -63,6 +63,9 @@ struct CutResult {
   kernel::PassSeconds pass_seconds;
   double loop_seconds = 0;
   double specific_energy = 0;  ///< tool work / detached rock volume [J/m^3]
+  /// Deepest sphere overlap in the tool over the whole run (restarts included), a fraction of
+  /// that sphere's radius [-]; the run stops past the tool's overlap_limit.
+  double deepest_tool_overlap = 0;
   std::vector<std::pair<double, std::vector<std::string>>> snapshots;  ///< time, xdmf files
   int checkpoints = 0;     ///< written by this invocation
   bool restarted = false;  ///< continued from a checkpoint

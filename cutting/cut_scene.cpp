@@ -111,6 +111,7 @@ CutScene make_cut_scene(const CutConfig& c) {
   tool.stiffness = c.tool.stiffness;
   tool.shear_stiffness = c.tool.stiffness * m.k_T / m.k_n;
   tool.friction = c.tool.friction;
+  tool.overlap_limit = c.tool.overlap_limit;
   scene.tool_start = tool;
   scene.tool = scene.simulation->add_tool(tool);
   start_pass(c, scene, 0);

@@ -124,6 +124,8 @@ int Simulation::add_tool(const Tool& tool) {
         "tool: stiffness must be > 0 and shear stiffness and friction >= 0");
   if (tool.free_rolling && !(tool.rolling_inertia > 0.0))
     throw std::invalid_argument("tool: free rolling needs a rolling inertia > 0");
+  if (!(tool.overlap_limit > 0.0 && tool.overlap_limit <= 1.0))
+    throw std::invalid_argument("tool: overlap_limit must be in (0, 1]");
   tools_.push_back(tool);
   Tool& t = tools_.back();
   t.axis.normalize();
@@ -748,7 +750,9 @@ void Simulation::compute_tool_forces() {
       // Power the tool puts into the spheres at its contact points.
       if (touching[c]) t.work += on_sphere[c].dot(t.velocity_at(at[c])) * dt;
       const int a = t.candidates[c];
-      if (overlap[c] > kToolOverlapLimit * p.radius[a]) report_tool_penetration(t, a, overlap[c]);
+      const double depth = overlap[c] / p.radius[a];
+      t.deepest_overlap = std::max(t.deepest_overlap, depth);
+      if (depth > t.overlap_limit) report_tool_penetration(t, a, overlap[c]);
     }
     t.reaction = reaction;
     t.moment = moment;
@@ -910,7 +914,7 @@ void Simulation::report_tool_penetration(const Tool& t, int sphere, double overl
   std::ostringstream s;
   s << "instability at step " << steps_ << " (t = " << time_ << " s): particle " << sphere << " is "
     << overlap * 1e3 << " mm deep in the tool, " << 100.0 * overlap / p.radius[sphere]
-    << " % of its radius (limit " << 100.0 * kToolOverlapLimit << " %; position "
+    << " % of its radius (tool.overlap_limit " << 100.0 * t.overlap_limit << " %; position "
     << p.position[sphere].transpose()
     << "). The rock resists the tool's prescribed motion beyond what the tool's contact "
        "stiffness ("

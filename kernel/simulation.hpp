@@ -274,9 +274,6 @@ class Simulation {
     std::vector<unsigned char> touching;
   };
   BoundaryScratch boundary_scratch_;
-  // A sphere this deep in a tool (a fraction of its radius) is past what the linear contact
-  // represents: its centre nears the surface and the closest facet can flip the normal.
-  static constexpr double kToolOverlapLimit = 0.5;
   void report_tool_penetration(const Tool& t, int sphere, double overlap) const;
 
   struct Anchors {

@@ -71,6 +71,7 @@ void visit_tool(StateVisitor& v, Tool& t) {
   v.value("moment", t.moment);
   v.value("work", t.work);
   v.value("touching", t.touching);
+  v.value("deepest_overlap", t.deepest_overlap);
   v.value("reach", t.reach);
   v.array("mesh_vertices", t.mesh.vertices);
   same_length(v, "vertices", t.vertices);

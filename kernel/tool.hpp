@@ -27,11 +27,17 @@ struct Tool {
   bool free_rolling = false;
   double rolling_inertia = 0.0;  ///< moment of inertia about the axis [kg m^2]
   double bearing_moment = 0.0;   ///< resisting moment of the bearing [N m]
+  /// A sphere deeper in the tool than this fraction of its radius stops the run: past it the
+  /// linear contact no longer represents the pair (the centre nears the surface and the closest
+  /// facet can flip the normal, pushing the sphere out through the tool) [-], (0, 1].
+  double overlap_limit = 0.5;
 
   Vec3 reaction = Vec3::Zero();  ///< force the spheres exert on the tool, last step [N]
   Vec3 moment = Vec3::Zero();    ///< their moment about the pivot, last step [N m]
   double work = 0.0;             ///< work done by the tool on the spheres since the start [J]
   int touching = 0;              ///< spheres in contact, last step
+  /// Deepest sphere overlap since the start, as a fraction of that sphere's radius [-].
+  double deepest_overlap = 0.0;
 
   // Kept by the simulation: vertices where they are now, spheres within reach at the last
   // neighbour build with the facets near each (compressed rows) and their shear history.

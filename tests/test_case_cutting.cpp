@@ -27,6 +27,7 @@ double measured(const cutting::CutResult& r, const std::string& key) {
   if (key == "mean_normal") return f.mean.y();
   if (key == "broken_bonds") return r.tensile + r.shear;
   if (key == "damage_depth_p95") return r.damage.depth_p95;
+  if (key == "deepest_tool_overlap") return r.deepest_tool_overlap;
   ADD_FAILURE() << "unknown reference key " << key;
   return NAN;
 }
@@ -44,6 +45,8 @@ void check_case(const std::string& name) {
   EXPECT_GT(f.mean.x(), 0.0) << "the rock must resist the tool's motion";
   EXPECT_GT(f.mean.y(), 0.0) << "the rock must push the tool out";
   EXPECT_GT(result.tensile + result.shear, 0);
+  EXPECT_GT(result.deepest_tool_overlap, 0.0);
+  EXPECT_LT(result.deepest_tool_overlap, config.tool.overlap_limit) << "the run would have stopped";
   EXPECT_LT(std::abs(result.energy.balance_error()), 0.02);
   // The damage zone counts every break and lies inside the block.
   const auto& d = result.damage;

@@ -88,6 +88,9 @@ TEST(CutConfig, BadInputNamesFileKeyAndRange) {
   EXPECT_NE(cut_error(kBase, "tool.fricton", "0.3").find("friction"), std::string::npos);
   EXPECT_NE(cut_error(kBase, "tool.cone_angle", "200 deg").find("tool.cone_angle"),
             std::string::npos);
+  const std::string limit = cut_error(kBase, "tool.overlap_limit", "0");
+  EXPECT_NE(limit.find("tool.overlap_limit"), std::string::npos) << limit;
+  EXPECT_NE(limit.find("(0, 1]"), std::string::npos) << limit;
   EXPECT_NE(cut_error(kBase, "tool.depth", "1").find("case.yaml"), std::string::npos);
   EXPECT_NE(cut_error(kBase, "motion.passes", "3").find("motion.spacing"), std::string::npos);
   EXPECT_NE(cut_error(kBase, "block.height", "5 mm").find("at least 10 particle radii"),

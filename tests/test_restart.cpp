@@ -54,6 +54,8 @@ void expect_same(const cutting::CutResult& a, const cutting::CutResult& b) {
     EXPECT_EQ(a.passes[k].detached_volume, b.passes[k].detached_volume);
   }
   EXPECT_EQ(a.steps, b.steps);
+  EXPECT_GT(a.deepest_tool_overlap, 0.0) << "the tool touched the rock";
+  EXPECT_EQ(a.deepest_tool_overlap, b.deepest_tool_overlap) << "kept across the restart";
   EXPECT_EQ(a.tensile, b.tensile);
   EXPECT_EQ(a.shear, b.shear);
   EXPECT_EQ(a.chips.chips.size(), b.chips.chips.size());

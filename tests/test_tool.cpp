@@ -212,33 +212,50 @@ TEST(ToolContact, TooFastToolStopsTheRunWithAMessage) {
   }
 }
 
-TEST(ToolContact, SphereHalfARadiusDeepInTheToolStopsTheRunWithAMessage) {
+TEST(ToolContact, SphereDeeperThanTheOverlapLimitStopsTheRunWithAMessage) {
   // A held sphere on the top face, the tool driven up into it: the overlap grows by 0.1 % of
-  // the radius a step, and the run stops once it passes half the radius, not before.
-  const double a = 10 * kRadius;
-  Particles p;
-  p.add(Vec3(0.5 * a, 0.5 * a, a + kRadius), kRadius, kDensity);
-  p.fixed = {1};
-  SimulationOptions o = options();
-  o.fixed_time_step = 1e-4;
-  Simulation s(std::move(p), o);
-  Tool t = cube_tool(kKn, 0.5);
-  t.velocity = Vec3(0, 0, 1e-3 * kRadius / o.fixed_time_step);
-  s.add_tool(t);
-  double deepest = 0.0;
-  try {
-    for (int n = 0; n < 1000; ++n) {
-      s.step();
-      deepest = std::max(deepest, s.particles().force[0].z() / kKn);
+  // the radius a step, and the run stops once it passes the limit (half the radius by
+  // default), not before. The tool keeps the deepest overlap it has seen.
+  for (const double limit : {0.5, 0.2}) {
+    const double a = 10 * kRadius;
+    Particles p;
+    p.add(Vec3(0.5 * a, 0.5 * a, a + kRadius), kRadius, kDensity);
+    p.fixed = {1};
+    SimulationOptions o = options();
+    o.fixed_time_step = 1e-4;
+    Simulation s(std::move(p), o);
+    Tool t = cube_tool(kKn, 0.5);
+    if (limit != 0.5) t.overlap_limit = limit;
+    t.velocity = Vec3(0, 0, 1e-3 * kRadius / o.fixed_time_step);
+    s.add_tool(t);
+    double deepest = 0.0;
+    try {
+      for (int n = 0; n < 1000; ++n) {
+        s.step();
+        deepest = std::max(deepest, s.particles().force[0].z() / kKn);
+        EXPECT_NEAR(s.tool(0).deepest_overlap, deepest / kRadius, 1e-12) << "step " << n;
+      }
+      FAIL() << "no error at limit " << limit;
+    } catch (const InstabilityError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("deep in the tool"), std::string::npos) << what;
+      EXPECT_NE(what.find("raise tool.stiffness"), std::string::npos) << what;
     }
-    FAIL() << "no error";
-  } catch (const InstabilityError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("deep in the tool"), std::string::npos) << what;
-    EXPECT_NE(what.find("raise tool.stiffness"), std::string::npos) << what;
+    EXPECT_GT(deepest, (limit - 0.01) * kRadius) << "limit " << limit;
+    EXPECT_LE(deepest, limit * kRadius) << "limit " << limit;
+    EXPECT_GT(s.tool(0).deepest_overlap, limit) << "the stopping step counts";
   }
-  EXPECT_GT(deepest, 0.49 * kRadius);
-  EXPECT_LE(deepest, 0.5 * kRadius);
+}
+
+TEST(ToolContact, OverlapLimitOutsideZeroToOneIsRefused) {
+  Particles p;
+  p.add(Vec3(5, 5, 5), kRadius, kDensity);
+  Simulation s(std::move(p), options());
+  for (const double bad : {0.0, -0.1, 1.5}) {
+    Tool t = cube_tool(kKn, 0.5);
+    t.overlap_limit = bad;
+    EXPECT_THROW(s.add_tool(t), std::invalid_argument) << bad;
+  }
 }
 
 TEST(ToolKinematics, RotatingToolMovesItsSurfaceRigidlyAboutThePivot) {
