@@ -100,9 +100,16 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.verification_seeds.clear();
   for (long s : root.integer_list("verification_seeds", 0, kMaxPackingSeed, {1001, 1002, 1003}))
     t.verification_seeds.push_back(static_cast<std::uint64_t>(s));
+  // Four packings put the elastic probes' nu within a quarter of its tolerance of a larger
+  // set's mean (docs/calibration.md, "Screening"), so from eight seeds on they screen unless
+  // the file says otherwise; the rounds and the verification still run on every packing.
+  const long seeds = static_cast<long>(t.seeds.size());
+  const long screening_default = seeds >= kScreeningFrom ? kScreeningDefault : 0;
   if (root.has("screening_packings"))
-    t.screening_packings = static_cast<int>(
-        root.integer("screening_packings", 1, static_cast<long>(t.seeds.size()), 0));
+    t.screening_packings =
+        static_cast<int>(root.integer("screening_packings", 1, seeds, screening_default));
+  else
+    t.screening_packings = static_cast<int>(screening_default);
   check_disc_seeds(root, t);
   return t;
 }

@@ -29,6 +29,11 @@ struct TriaxialTarget {
   bool active() const { return sigma_3 > 0.0; }
 };
 
+/// Without `screening_packings`, a target with at least kScreeningFrom fitting seeds screens
+/// on its first kScreeningDefault (docs/calibration.md, "Screening").
+inline constexpr long kScreeningFrom = 8;
+inline constexpr long kScreeningDefault = 4;
+
 struct CalibrationTarget {
   std::string rock;    ///< a name for reports
   std::string source;  ///< the file
@@ -60,6 +65,7 @@ struct CalibrationTarget {
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< packings used for fitting
   /// The first N of `seeds`, in [1, number of seeds]: the elastic search and the two initial
   /// strength probes run on these only (CalibrationOptions::screening_packings); 0: all.
+  /// Read from the file; without the key, kScreeningDefault from kScreeningFrom seeds on.
   int screening_packings = 0;
   /// Fresh packings the result is verified on (never one of `seeds`).
   std::vector<std::uint64_t> verification_seeds{1001, 1002, 1003};

@@ -55,6 +55,12 @@ TEST(Target, OptionalKeys) {
   EXPECT_EQ(read(kGood + "discs_per_packing: 4\n").discs_per_packing, 4);
   EXPECT_EQ(t.screening_packings, 0);
   EXPECT_EQ(read(kGood + "seeds: [4, 5, 6]\nscreening_packings: 2\n").screening_packings, 2);
+  // From eight seeds on, the first four screen unless the file says otherwise.
+  EXPECT_EQ(read(kGood + "seeds: [1, 2, 3, 4, 5, 6, 7]\n").screening_packings, 0);
+  EXPECT_EQ(read(kGood + "seeds: [1, 2, 3, 4, 5, 6, 7, 8]\n").screening_packings, 4);
+  EXPECT_EQ(
+      read(kGood + "seeds: [1, 2, 3, 4, 5, 6, 7, 8]\nscreening_packings: 8\n").screening_packings,
+      8);
 }
 
 TEST(Target, ReadsTheShippedSlitSandstone) {
