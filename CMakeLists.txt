@@ -56,11 +56,14 @@ add_library(rockdem_kernel STATIC
   kernel/simulation_state.cpp
   kernel/tool_mesh.cpp
   kernel/tool_shapes.cpp
-  kernel/bond_lanes_avx.cpp)
-# The AVX form of the bond lanes, chosen at run time (kernel/bond_lanes_avx.hpp); -mavx without
-# -mfma keeps every lane's result the scalar law's, bit for bit.
+  kernel/bond_lanes_avx.cpp
+  kernel/contact_lanes_avx.cpp)
+# The AVX forms of the bond and contact lanes, chosen at run time (kernel/bond_lanes_avx.hpp,
+# kernel/contact_lanes_avx.hpp); -mavx without -mfma keeps every lane's result the scalar law's,
+# bit for bit.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(kernel/bond_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+  set_source_files_properties(kernel/bond_lanes_avx.cpp kernel/contact_lanes_avx.cpp
+                              PROPERTIES COMPILE_OPTIONS -mavx)
 endif()
 target_include_directories(rockdem_kernel PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockdem_kernel PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
@@ -153,6 +156,7 @@ add_executable(rockdem_tests
   tests/test_boundary.cpp
   tests/test_slit.cpp
   tests/test_bond_lanes.cpp
+  tests/test_contact_lanes.cpp
   tests/test_time_step.cpp
   tests/test_lattice.cpp
   tests/test_triaxial.cpp

@@ -47,7 +47,8 @@ std::string usage(const std::string& command) {
   if (command == "bench")
     return "usage: rockdem bench [--sizes N,N,..] [--threads N,N,..] [--steps N] [--shuffled]\n"
            "                    [--morton] [--skips] [--sse2] [-o RESULT.yaml]\n"
-           "       rockdem bench CONFIG.yaml [--set key=value ...] [--threads N]\n"
+           "       rockdem bench CONFIG.yaml [--set key=value ...] [--threads N] "
+           "[--scalar-contacts]\n"
            "Without a config: times the bonded kernel on elastically loaded sandstone cylinders\n"
            "(default 5,000, 20,000 and 100,000 spheres on 1 and 2 threads, 2,000 steps each):\n"
            "particle-steps and bond-steps per second, time per pass, memory per particle, and\n"
@@ -56,7 +57,10 @@ std::string usage(const std::string& command) {
            "  --morton           also time each size with the spheres in Morton (Z-curve) order\n"
            "  --skips            also time each size rebuilding the neighbour lists every step\n"
            "  --sse2             also time each size with the bond groups in SSE2, not AVX\n"
-           "With a config: runs that UCS to post-peak and reports the whole-test time.\n" +
+           "With a config: runs that UCS to post-peak and reports the whole-test time.\n"
+           "  --scalar-contacts  then runs it again with the contacts evaluated one at a time\n"
+           "                     instead of in SIMD lanes, checks the result is the same and\n"
+           "                     prints the time ratio\n" +
            common;
   if (command == "stability")
     return "usage: rockdem stability [-o RESULT.csv]\n"
@@ -168,6 +172,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.bench_skips = true;
     } else if (a == "--sse2" && c.command == "bench") {
       c.bench_sse2 = true;
+    } else if (a == "--scalar-contacts" && c.command == "bench") {
+      c.bench_scalar_contacts = true;
     } else if (a == "--threads" && c.command == "bench") {
       c.bench_threads = value("--threads");
       if (c.bench_threads.find(',') == std::string::npos)

@@ -22,7 +22,9 @@ struct CommandLine {
   bool bench_morton = false;    ///< bench --morton: also time spheres in Morton (Z-curve) order
   bool bench_skips = false;     ///< bench --skips: also time without the skipped rebuilds
   bool bench_sse2 = false;      ///< bench --sse2: also time the bond groups in SSE2, not AVX
-  std::string restart;          ///< cut --restart CHECKPOINT.h5
+  /// bench CONFIG --scalar-contacts: also run the test with the contacts one at a time.
+  bool bench_scalar_contacts = false;
+  std::string restart;  ///< cut --restart CHECKPOINT.h5
   bool help = false;
   std::string joined;  ///< the whole command line, for provenance
 };

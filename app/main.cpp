@@ -41,6 +41,20 @@ std::string default_output(const app::CommandLine& cl) {
   return "results/" + std::filesystem::path(cl.config).stem().string() + "_" + cl.command + ".yaml";
 }
 
+// The same UCS with the contacts one at a time: the lanes must not change a bit of it.
+int bench_scalar_contacts(calibrate::LabConfig config, const calibrate::LabResult& lanes) {
+  config.kernel.contact_lanes = false;
+  const calibrate::LabResult scalar = calibrate::run_ucs(config);
+  const bool same = scalar.steps == lanes.steps && scalar.sigma_c == lanes.sigma_c &&
+                    scalar.E == lanes.E && scalar.nu == lanes.nu &&
+                    scalar.breaks.size() == lanes.breaks.size() &&
+                    scalar.energy.kinetic == lanes.energy.kinetic;
+  std::printf("bench: contacts one at a time %.2f s, in SIMD lanes %.2f s: lanes %.2fx; %s\n",
+              scalar.wall_seconds, lanes.wall_seconds, scalar.wall_seconds / lanes.wall_seconds,
+              same ? "the same result" : "WARNING: the results differ");
+  return same ? 0 : 1;
+}
+
 int run(const app::CommandLine& cl) {
   if (cl.threads > 0) omp_set_num_threads(cl.threads);
   const int threads = omp_get_max_threads();
@@ -65,6 +79,7 @@ int run(const app::CommandLine& cl) {
         result.bonds * static_cast<double>(result.steps) / result.wall_seconds);
     std::printf("bench: E = %.4g GPa, nu = %.3f, sigma_c = %.4g MPa (stop: %s)\n", result.E / 1e9,
                 result.nu, result.sigma_c / 1e6, result.stop_reason.c_str());
+    if (cl.bench_scalar_contacts) return bench_scalar_contacts(config, result);
     return 0;
   }
   std::vector<std::string> inputs{cl.config};

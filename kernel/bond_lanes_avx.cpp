@@ -6,6 +6,7 @@
 
 #if defined(__x86_64__) && defined(__AVX__)
 #include "kernel/lanes_avx.hpp"
+#include "kernel/law_bond_brittle_lanes.hpp"
 
 namespace rockdem::kernel {
 namespace {

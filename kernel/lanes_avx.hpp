@@ -5,7 +5,7 @@
 // stores to the load (docs/performance.md, "Stop 20": 69-70 against 63-64 ns per particle-step).
 // Only for units built with -mavx (kernel/double_avx.hpp).
 #include "kernel/double_avx.hpp"
-#include "kernel/law_bond_brittle_lanes.hpp"
+#include "kernel/pair_kinematics_lanes.hpp"
 
 namespace rockdem::kernel {
 namespace avx {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "kernel/law_bond_brittle_lanes.hpp"
+#include "kernel/law_contact_pair_lanes.hpp"
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/neighbor_list.hpp"
 #include "kernel/pair_draw.hpp"
@@ -53,6 +54,7 @@ Simulation::Simulation(Particles particles, const SimulationOptions& options)
   bonded_to_.resize(particles_.size());
   damping_work_.assign(particles_.size(), 0.0);
   use_avx_ = options_.avx_bonds && avx_bond_lanes_available();
+  use_avx_contacts_ = avx_contact_lanes_available();
 }
 
 double Simulation::time_step() const { return dt_; }
@@ -588,46 +590,110 @@ void Simulation::compute_contact_forces() {
   const bool listed = !asleep_.empty();
   const int* list = active_.contacts.data();
   const auto n = static_cast<long>(listed ? active_.contacts.size() : contacts_.size());
-#pragma omp parallel for schedule(guided, 256) if (n > options_.parallel_threshold)
-  for (long item = 0; item < n; ++item) {
-    const long c = listed ? list[item] : item;
-    const int i = contacts_.i[c], j = contacts_.j[c];
-    const Vec3 d = p.position[j] - p.position[i];
-    const double reach = contacts_.reach[c];
-    if (d.squaredNorm() >= reach * reach) {
+  // The contacts within reach of each chunk are packed and go eight to an AVX group (or four
+  // and two in SSE2 lanes), bit for bit the scalar function (law_contact_pair_lanes.hpp), so
+  // neither the grouping nor the thread split changes a result. Packing matters: unlike the
+  // bonds, a good part of the listed pairs are apart at any step (over 40 % in a slit rock).
+  constexpr long kChunk = 8 * kAvxContactLanes;
+  static_assert(kAvxContactLanes % Double4::kLanes == 0);
+  const long chunks = (n + kChunk - 1) / kChunk;
+  const bool lanes = options_.contact_lanes, avx = lanes && use_avx_contacts_;
+  const ContactArraysView view = contact_arrays_view();
+#pragma omp parallel for schedule(guided, 4) if (n > options_.parallel_threshold)
+  for (long chunk = 0; chunk < chunks; ++chunk) {
+    long within[kChunk];
+    int count = 0;
+    for (long item = chunk * kChunk; item < std::min(n, (chunk + 1) * kChunk); ++item) {
+      const long c = listed ? list[item] : item;
+      const Vec3 d = p.position[contacts_.j[c]] - p.position[contacts_.i[c]];
+      const double reach = contacts_.reach[c];
+      if (d.squaredNorm() < reach * reach) {
+        within[count++] = c;
+        continue;
+      }
       contacts_.work[c] = 0.0;
       contacts_.shear[c].setZero();
       contacts_.rolling[c].setZero();
       contacts_.force[c].setZero();
       contacts_.torque_i[c].setZero();
       contacts_.torque_j[c].setZero();
-      continue;
     }
-    const auto k = sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
-                                          p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                                          p.angular_velocity[j]);
-    const double m = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-    const auto r = frictional_force(contact_, k, reach - k.distance, contacts_.shear[c], m, dt);
-    contacts_.work[c] = r.slip_work;
-    const Vec3 lever = k.normal.cross(r.force_on_i);
-    contacts_.force[c] = r.force_on_i;
-    contacts_.torque_i[c] = k.arm_i * lever;
-    contacts_.torque_j[c] = k.arm_j * lever;
-    if (rolling_.coefficient > 0.0) {
-      if (!r.touching) {
-        contacts_.rolling[c].setZero();
-        continue;
+    int done = 0;
+    if (avx)
+      for (; done + kAvxContactLanes <= count; done += kAvxContactLanes)
+        compute_contact_group_avx(contact_, rolling_, view, within + done, dt);
+    if (lanes) {
+      for (; done + Double4::kLanes <= count; done += Double4::kLanes)
+        compute_contact_lanes<Double4>(within + done, dt);
+      if (count - done >= 2) {
+        compute_contact_lanes<Double2>(within + done, dt);
+        done += 2;
       }
-      contacts_.work[c] +=
-          rolling_resistance(rolling_, k.normal, p.angular_velocity[i], p.angular_velocity[j],
-                             p.radius[i], p.radius[j], r.normal_force, contacts_.rolling[c], dt);
-      contacts_.torque_i[c] += contacts_.rolling[c];
-      contacts_.torque_j[c] -= contacts_.rolling[c];
     }
+    for (int c = done; c < count; ++c) compute_contact(within[c], dt);
   }
   // Fixed order; the contacts left out have no work (0 added changes no bit).
   for (long item = 0; item < n; ++item)
     friction_work_ += contacts_.work[listed ? list[item] : item];
+}
+
+void Simulation::compute_contact(long c, double dt) {
+  const auto& p = particles_;
+  const int i = contacts_.i[c], j = contacts_.j[c];
+  const ContactPairBodies b{
+      p.position[i], p.position[j],         p.radius[i],           p.radius[j], p.velocity[i],
+      p.velocity[j], p.angular_velocity[i], p.angular_velocity[j], p.mass[i],   p.mass[j]};
+  const auto r = contact_pair_force(contact_, rolling_, b, contacts_.reach[c], contacts_.shear[c],
+                                    contacts_.rolling[c], dt);
+  contacts_.work[c] = r.work;
+  contacts_.force[c] = r.force_on_i;
+  contacts_.torque_i[c] = r.torque_i;
+  contacts_.torque_j[c] = r.torque_j;
+}
+
+template <class D>
+void Simulation::compute_contact_lanes(const long* c, double dt) {
+  constexpr int L = D::kLanes;
+  const auto& p = particles_;
+  const Vec3 *xi[L], *xj[L], *vi[L], *vj[L], *wi[L], *wj[L];
+  double ri[L], rj[L], mi[L], mj[L], reach[L], work[L];
+  Vec3 *shear[L], *moment[L], *force[L], *torque_i[L], *torque_j[L];
+  for (int l = 0; l < L; ++l) {
+    const int i = contacts_.i[c[l]], j = contacts_.j[c[l]];
+    xi[l] = &p.position[i], xj[l] = &p.position[j];
+    vi[l] = &p.velocity[i], vj[l] = &p.velocity[j];
+    wi[l] = &p.angular_velocity[i], wj[l] = &p.angular_velocity[j];
+    ri[l] = p.radius[i], rj[l] = p.radius[j];
+    mi[l] = p.mass[i], mj[l] = p.mass[j];
+    reach[l] = contacts_.reach[c[l]];
+    shear[l] = &contacts_.shear[c[l]];
+    moment[l] = &contacts_.rolling[c[l]];
+    force[l] = &contacts_.force[c[l]];
+    torque_i[l] = &contacts_.torque_i[c[l]], torque_j[l] = &contacts_.torque_j[c[l]];
+  }
+  using V = LaneVec3<D>;
+  const ContactLanesInput<D> in{V::gather(xi), V::gather(xj), V::gather(vi),   V::gather(vj),
+                                V::gather(wi), V::gather(wj), D::gather(ri),   D::gather(rj),
+                                D::gather(mi), D::gather(mj), D::gather(reach)};
+  V u = V::gather(shear);
+  V m = V::gather(moment);
+  const auto r = contact_pair_force_lanes(contact_, rolling_, in, u, m, dt);
+  u.scatter(shear);
+  if (rolling_.coefficient > 0.0) m.scatter(moment);
+  r.force_on_i.scatter(force);
+  r.torque_i.scatter(torque_i);
+  r.torque_j.scatter(torque_j);
+  r.work.scatter(work);
+  for (int l = 0; l < L; ++l) contacts_.work[c[l]] = work[l];
+}
+
+ContactArraysView Simulation::contact_arrays_view() {
+  auto& p = particles_;
+  return {raw(p.position),         raw(p.velocity),        raw(p.angular_velocity),
+          p.radius.data(),         p.mass.data(),          contacts_.i.data(),
+          contacts_.j.data(),      contacts_.reach.data(), raw(contacts_.shear),
+          raw(contacts_.rolling),  raw(contacts_.force),   raw(contacts_.torque_i),
+          raw(contacts_.torque_j), contacts_.work.data()};
 }
 
 void Simulation::gather_forces() {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kernel/bond_lanes_avx.hpp"
+#include "kernel/contact_lanes_avx.hpp"
 #include "kernel/law_bond_brittle.hpp"
 #include "kernel/law_contact_frictional.hpp"
 #include "kernel/law_rolling_resistance.hpp"
@@ -221,6 +222,10 @@ class Simulation {
   /// slit); the caller resizes the contact outputs.
   void release_bond(std::size_t b);
   void compute_contact_forces();
+  void compute_contact(long c, double dt);
+  template <class D>
+  void compute_contact_lanes(const long* c, double dt);
+  ContactArraysView contact_arrays_view();
   void gather_forces();
   void compute_wall_forces();
   void compute_tool_forces();
@@ -264,7 +269,8 @@ class Simulation {
   std::vector<std::vector<int>> bonded_to_;  // per particle: bond indices (for exclusion)
   int intact_bonds_ = 0;
   bool bond_gather_dirty_ = true;
-  bool use_avx_ = false;  // options_.avx_bonds and the CPU has AVX
+  bool use_avx_ = false;           // options_.avx_bonds and the CPU has AVX
+  bool use_avx_contacts_ = false;  // the CPU has AVX
 
   // Per-candidate results of the wall and tool passes, kept between steps so that these
   // passes allocate nothing once their candidate lists have reached full size.

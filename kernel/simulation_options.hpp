@@ -42,6 +42,11 @@ struct SimulationOptions {
   /// run time); false uses two SSE2 registers. Results are identical bit for bit either way
   /// (kernel/bond_lanes_avx.hpp); the switch is for benchmarks comparing the two.
   bool avx_bonds = true;
+  /// Evaluate the contacts within reach in SIMD lanes, eight to an AVX group where the CPU has
+  /// AVX, else four or two in SSE2 registers; false evaluates them one at a time. Results are
+  /// identical bit for bit either way (kernel/law_contact_pair_lanes.hpp); the switch is for
+  /// benchmarks measuring what the lanes save.
+  bool contact_lanes = true;
   /// Loops over fewer items than this run on one thread: a parallel region costs a few
   /// microseconds, the work of a few hundred sphere updates. 1,024 measured 1.4x faster than
   /// 4,096 on a 3,900-sphere cutting block and no slower than 256 (docs/performance.md).

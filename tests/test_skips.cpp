@@ -96,3 +96,31 @@ TEST(Kernel, AvxAndSse2BondGroupsGiveTheSameBits) {
   EXPECT_EQ(avx.E, sse2.E);
   EXPECT_EQ(avx.nu, sse2.nu);
 }
+
+TEST(Kernel, ContactLanesAndOneAtATimeGiveTheSameBits) {
+  // A slit rock with rolling resistance, where most pairs are contacts, through its peak: the
+  // contacts in SIMD lanes (AVX groups of eight where the CPU has AVX) and one at a time.
+  auto run = [](bool lanes) {
+    auto c = ts::lab_config(
+        "material: {k_n: 5.4e6 N/m, k_T: 3.2e6 N/m, R_n: 86 N, R_T: 190 N, friction: 1, "
+        "rolling_friction: 1, density: 2500 kg/m^3}\n"
+        "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, radius: 0.5 mm, seed: 3, "
+        "bond_gap: 0.8, slit_fraction: 0.7}\n"
+        "loading: {strain_rate: 40, stop_fraction: 0.9}\noutput: {snapshot: false, plot: false}\n",
+        calibrate::LabTest::kUcs);
+    c.kernel.contact_lanes = lanes;
+    return calibrate::run_ucs(c);
+  };
+  const auto lanes = run(true), one_at_a_time = run(false);
+  ASSERT_FALSE(lanes.curve.empty());
+  EXPECT_GT(lanes.slit_bonds, lanes.bonds / 2);
+  EXPECT_GT(lanes.breaks.size(), 50u) << "steps " << lanes.steps << ", stop " << lanes.stop_reason;
+  EXPECT_EQ(lanes.steps, one_at_a_time.steps);
+  EXPECT_EQ(lanes.curve.back().tensile_breaks, one_at_a_time.curve.back().tensile_breaks);
+  EXPECT_EQ(lanes.curve.back().shear_breaks, one_at_a_time.curve.back().shear_breaks);
+  EXPECT_EQ(lanes.energy.kinetic, one_at_a_time.energy.kinetic);
+  EXPECT_EQ(lanes.energy.friction, one_at_a_time.energy.friction);
+  EXPECT_EQ(lanes.sigma_c, one_at_a_time.sigma_c);
+  EXPECT_EQ(lanes.E, one_at_a_time.E);
+  EXPECT_EQ(lanes.nu, one_at_a_time.nu);
+}
