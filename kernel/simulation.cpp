@@ -461,30 +461,32 @@ void Simulation::compute_bond_forces() {
   const bool listed = !asleep_.empty();
   const int* list = active_.bonds.data();
   const auto n = static_cast<long>(listed ? active_.bonds.size() : bonds_.size());
-  // Four bonds at a time, one per SIMD lane (law_bond_brittle_lanes.hpp: bit for bit the
-  // scalar law, so the grouping cannot change a result); a group with broken bonds does what
-  // is left two at a time or alone. Guided chunks in every particle and pair loop: each writes
-  // per-item outputs and reduces only with max and min, so any split of the items gives the same
-  // bits. Static halves left the faster thread waiting: on this VM one vCPU runs the kernel 12-33 %
-  // slower than the other (docs/performance.md, "Load balance").
-  constexpr long kGroup = kAvxBondLanes;
-  static_assert(kGroup % Double4::kLanes == 0);
-  const long groups = (n + kGroup - 1) / kGroup;
+  // The intact bonds of each chunk are packed and go eight to an AVX group (or four and two in
+  // SSE2 lanes; law_bond_brittle_lanes.hpp: bit for bit the scalar law, so the grouping cannot
+  // change a result). Packing matters where many listed pairs are not bonds any more: a slit
+  // rock lists its slit pairs here too (70-80 % of them), and a cut block its broken bonds.
+  // Guided chunks in every particle and pair loop: each writes per-item outputs and reduces
+  // only with max and min, so any split of the items gives the same bits. Static halves left
+  // the faster thread waiting: on this VM one vCPU runs the kernel 12-33 % slower than the
+  // other (docs/performance.md, "Load balance").
+  constexpr long kChunk = 8 * kAvxBondLanes;
+  static_assert(kAvxBondLanes % Double4::kLanes == 0);
+  const long chunks = (n + kChunk - 1) / kChunk;
   const bool avx_bonds = use_avx_;
   const BondArraysView view = bond_arrays_view();
-#pragma omp parallel for schedule(guided, 32) if (n > options_.parallel_threshold)
-  for (long group = 0; group < groups; ++group) {
-    long intact[kGroup];
+#pragma omp parallel for schedule(guided, 4) if (n > options_.parallel_threshold)
+  for (long chunk = 0; chunk < chunks; ++chunk) {
+    long intact[kChunk];
     int count = 0;
-    for (long item = group * kGroup; item < std::min(n, (group + 1) * kGroup); ++item) {
+    for (long item = chunk * kChunk; item < std::min(n, (chunk + 1) * kChunk); ++item) {
       const long b = listed ? list[item] : item;
-      if (bond_intact_[b]) intact[count++] = b;
+      intact[count] = b;  // kept only where the bond is intact: no branch to mispredict
+      count += bond_intact_[b] != 0;
     }
     int done = 0;
-    if (count == kGroup && avx_bonds) {
-      compute_bond_group_avx(options_.bond, view, intact, dt);
-      continue;
-    }
+    if (avx_bonds)
+      for (; done + kAvxBondLanes <= count; done += kAvxBondLanes)
+        compute_bond_group_avx(options_.bond, view, intact + done, dt);
     for (; done + Double4::kLanes <= count; done += Double4::kLanes)
       compute_bond_lanes<Double4>(intact + done, dt);
     if (count - done >= 2) {
@@ -601,16 +603,19 @@ void Simulation::compute_contact_forces() {
   const ContactArraysView view = contact_arrays_view();
 #pragma omp parallel for schedule(guided, 4) if (n > options_.parallel_threshold)
   for (long chunk = 0; chunk < chunks; ++chunk) {
-    long within[kChunk];
-    int count = 0;
+    long within[kChunk], apart[kChunk];
+    int count = 0, gone = 0;
     for (long item = chunk * kChunk; item < std::min(n, (chunk + 1) * kChunk); ++item) {
       const long c = listed ? list[item] : item;
       const Vec3 d = p.position[contacts_.j[c]] - p.position[contacts_.i[c]];
       const double reach = contacts_.reach[c];
-      if (d.squaredNorm() < reach * reach) {
-        within[count++] = c;
-        continue;
-      }
+      // Sorted without a branch: about half the pairs of a slit rock are apart.
+      const bool inside = d.squaredNorm() < reach * reach;
+      within[count] = c, apart[gone] = c;
+      count += inside, gone += !inside;
+    }
+    for (int k = 0; k < gone; ++k) {
+      const long c = apart[k];
       contacts_.work[c] = 0.0;
       contacts_.shear[c].setZero();
       contacts_.rolling[c].setZero();
