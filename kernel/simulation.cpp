@@ -80,6 +80,7 @@ void Simulation::release_bond(std::size_t b) {
   // the contact list at once.
   contacts_.push(bonds_.i[b], bonds_.j[b], Vec3::Zero(), bond_rest_[b]);
   contact_gather_dirty_ = true;
+  bond_gather_dirty_ = true;  // the bond gather lists intact bonds only
 }
 
 int Simulation::slit_bonds(double fraction, std::uint64_t seed) {
@@ -259,10 +260,12 @@ inline void gather_pairs(const PairArrays& pairs, const std::vector<int>& start,
 }  // namespace
 
 void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
-                              std::vector<int>& entries) {
+                              std::vector<int>& entries, const std::vector<unsigned char>* keep) {
   const std::size_t n = particles_.size();
+  const auto kept = [&](std::size_t k) { return keep == nullptr || (*keep)[k] != 0; };
   start.assign(n + 1, 0);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!kept(k)) continue;
     ++start[pairs.i[k] + 1];
     ++start[pairs.j[k] + 1];
   }
@@ -270,6 +273,7 @@ void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
   entries.resize(start[n]);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!kept(k)) continue;
     entries[fill[pairs.i[k]]++] = static_cast<int>(2 * k);
     entries[fill[pairs.j[k]]++] = static_cast<int>(2 * k + 1);
   }
@@ -703,7 +707,10 @@ ContactArraysView Simulation::contact_arrays_view() {
 
 void Simulation::gather_forces() {
   if (bond_gather_dirty_) {
-    build_gather(bonds_, bond_gather_start_, bond_gather_);
+    // Only the intact bonds: a released bond's force and torques are +0, and a sum that
+    // starts at +0 is never -0, so leaving their +0 and -0 terms out changes no bit, while in
+    // a slit rock they are 70-80 % of the bond entries.
+    build_gather(bonds_, bond_gather_start_, bond_gather_, &bond_intact_);
     bond_gather_dirty_ = false;
   }
   if (contact_gather_dirty_) {

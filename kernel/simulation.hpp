@@ -211,7 +211,10 @@ class Simulation {
   /// sum, and broken bonds within a skin of their rest length.
   std::vector<std::pair<int, int>> contact_candidates() const;
   void update_time_step();
-  void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries);
+  /// Each sphere's entries in `pairs` (pair index x 2 + side); with `keep`, only the pairs
+  /// whose flag is set.
+  void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries,
+                    const std::vector<unsigned char>* keep = nullptr);
   void compute_bond_forces();
   void compute_bond(long b, double dt);
   template <class D>
