@@ -21,28 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rockdem::calibrate;
 
-// A standard laboratory specimen diameter when only the resolution is given [m].
-constexpr double kDefaultDiameter = 0.05;
-constexpr double kDefaultResolution = 14.0;
-
-CalibrationOptions options_for(const CalibrationTarget& t) {
-  CalibrationOptions o;
-  CalibrationSetup& s = o.setup;
-  s.resolution = t.resolution > 0 ? t.resolution : kDefaultResolution;
-  s.radius = t.radius > 0 ? t.radius : kDefaultDiameter / (2.0 * s.resolution);
-  s.radius_ratio = t.radius_ratio;
-  s.density = t.density;
-  s.bond_gap = t.bond_gap;
-  s.slit_fraction = t.slit_fraction;
-  s.rolling_friction = t.rolling_friction;
-  s.discs_per_packing = t.discs_per_packing;
-  s.confining_stress = t.triaxial.sigma_3;
-  o.fit_seeds = t.seeds;
-  o.screening_packings = t.screening_packings;
-  o.verify_seeds = t.verification_seeds;
-  return o;
-}
-
 std::string stem(const std::string& path) {
   return (fs::path(path).parent_path() / fs::path(path).stem()).string();
 }

@@ -14,6 +14,10 @@
 namespace rockdem::calibrate {
 namespace {
 
+// A standard laboratory specimen diameter when only the resolution is given [m].
+constexpr double kDefaultDiameter = 0.05;
+constexpr double kDefaultResolution = 14.0;
+
 double square(double x) { return x * x; }
 
 std::string format(const char* fmt, auto... args) {
@@ -713,6 +717,25 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
   }
   return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t),
           statistic_of(confined)};
+}
+
+CalibrationOptions options_for(const CalibrationTarget& t) {
+  CalibrationOptions o;
+  CalibrationSetup& s = o.setup;
+  s.resolution = t.resolution > 0 ? t.resolution : kDefaultResolution;
+  s.radius = t.radius > 0 ? t.radius : kDefaultDiameter / (2.0 * s.resolution);
+  s.radius_ratio = t.radius_ratio;
+  s.density = t.density;
+  s.bond_gap = t.bond_gap;
+  s.slit_fraction = t.slit_fraction;
+  s.rolling_friction = t.rolling_friction;
+  s.discs_per_packing = t.discs_per_packing;
+  if (t.dimensionless_rate > 0) s.dimensionless_rate = t.dimensionless_rate;
+  s.confining_stress = t.triaxial.sigma_3;
+  o.fit_seeds = t.seeds;
+  o.screening_packings = t.screening_packings;
+  o.verify_seeds = t.verification_seeds;
+  return o;
 }
 
 CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationOptions& options,

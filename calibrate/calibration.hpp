@@ -48,6 +48,10 @@ struct CalibrationOptions {
   std::string output_dir;  ///< verification tests' results and curves go here; empty: none
 };
 
+/// The options TARGET.yaml asks for: its specimen, model options, loading rate and packings,
+/// with a 50 mm specimen at resolution 14 where it names neither radius nor resolution.
+CalibrationOptions options_for(const CalibrationTarget& target);
+
 struct Statistic {
   double mean = 0, std = 0;  ///< sample mean and standard deviation
   int n = 0;

@@ -59,8 +59,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
                    "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
-                   "strength_ratio", "triaxial", "tolerance", "seeds", "screening_packings",
-                   "verification_seeds"});
+                   "dimensionless_rate", "strength_ratio", "triaxial", "tolerance", "seeds",
+                   "screening_packings", "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -82,6 +82,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.slit_fraction = root.number("slit_fraction", slit_fraction_range(), 0.0);
   t.rolling_friction = root.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   t.discs_per_packing = static_cast<int>(root.integer("discs_per_packing", 1, 64, 1));
+  if (root.has("dimensionless_rate"))
+    t.dimensionless_rate = root.number("dimensionless_rate", Range::closed(1e-4, 0.05));
   if (root.has("strength_ratio"))
     t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
   t.triaxial = read_triaxial(root, t.sigma_c);

@@ -56,6 +56,11 @@ struct CalibrationTarget {
   /// Brazilian discs per packing seed, [1, 64] [-]: sigma_t of a packing is their mean
   /// (CalibrationSetup::discs_per_packing).
   int discs_per_packing = 1;
+  /// Dimensionless loading rate of the strength probes and the verification, in [1e-4, 0.05]
+  /// [-] (CalibrationSetup::dimensionless_rate); 0: the default, 8e-3. The file's verification
+  /// runs at it too, so the achieved values are those of tests at this rate
+  /// (docs/calibration.md, "Loading rate").
+  double dimensionless_rate = 0;
   /// R_T / R_n held fixed, in [1, 8] [-]; 0: searched in [1, 8]. The four targets leave it
   /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
   /// and it sets the bonds' shear strength, which cutting loads.

@@ -1,6 +1,7 @@
 // TARGET.yaml: the laboratory properties a calibration aims at.
 #include <gtest/gtest.h>
 
+#include "calibrate/calibration.hpp"
 #include "calibrate/hoek_brown.hpp"
 #include "calibrate/target.hpp"
 #include "io/errors.hpp"
@@ -53,6 +54,8 @@ TEST(Target, OptionalKeys) {
   EXPECT_DOUBLE_EQ(slit.rolling_friction, 1.0);
   EXPECT_EQ(t.discs_per_packing, 1);
   EXPECT_EQ(read(kGood + "discs_per_packing: 4\n").discs_per_packing, 4);
+  EXPECT_EQ(t.dimensionless_rate, 0.0);
+  EXPECT_DOUBLE_EQ(read(kGood + "dimensionless_rate: 0.016\n").dimensionless_rate, 0.016);
   EXPECT_EQ(t.screening_packings, 0);
   EXPECT_EQ(read(kGood + "seeds: [4, 5, 6]\nscreening_packings: 2\n").screening_packings, 2);
   // From eight seeds on, the first four screen unless the file says otherwise.
@@ -61,6 +64,29 @@ TEST(Target, OptionalKeys) {
   EXPECT_EQ(
       read(kGood + "seeds: [1, 2, 3, 4, 5, 6, 7, 8]\nscreening_packings: 8\n").screening_packings,
       8);
+}
+
+TEST(Target, OptionsCarryTheSpecimenModelAndLoadingRate) {
+  const auto plain = calibrate::options_for(read(kGood));
+  EXPECT_DOUBLE_EQ(plain.setup.resolution, 14.0);
+  EXPECT_DOUBLE_EQ(plain.setup.diameter(), 0.05);
+  EXPECT_DOUBLE_EQ(plain.setup.dimensionless_rate,
+                   calibrate::CalibrationSetup{}.dimensionless_rate);
+  const auto o = calibrate::options_for(
+      read(kGood + "resolution: 10\nbond_gap: 0.8\nslit_fraction: 0.7\nrolling_friction: 1\n"
+                   "discs_per_packing: 6\ndimensionless_rate: 0.016\nseeds: [4, 5]\n"
+                   "verification_seeds: [1001]\n"));
+  EXPECT_DOUBLE_EQ(o.setup.diameter(), 0.05);
+  EXPECT_DOUBLE_EQ(o.setup.radius, 0.05 / 20.0);
+  EXPECT_DOUBLE_EQ(o.setup.bond_gap, 0.8);
+  EXPECT_DOUBLE_EQ(o.setup.slit_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(o.setup.rolling_friction, 1.0);
+  EXPECT_EQ(o.setup.discs_per_packing, 6);
+  EXPECT_DOUBLE_EQ(o.setup.dimensionless_rate, 0.016);
+  // The elastic probes keep their own rate: they never break a bond.
+  EXPECT_DOUBLE_EQ(o.setup.elastic_rate, plain.setup.elastic_rate);
+  EXPECT_EQ(o.fit_seeds, (std::vector<std::uint64_t>{4, 5}));
+  EXPECT_EQ(o.verify_seeds, (std::vector<std::uint64_t>{1001}));
 }
 
 TEST(Target, ReadsTheShippedSlitSandstone) {
@@ -90,6 +116,10 @@ TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of(kGood + "slit_fraction: 1\n").find("'slit_fraction'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "bond_gap: 1.5\n").find("'bond_gap'"), std::string::npos);
   EXPECT_NE(error_of(kGood + "rolling_friction: -1\n").find("'rolling_friction'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "dimensionless_rate: 0.1\n").find("'dimensionless_rate'"),
+            std::string::npos);
+  EXPECT_NE(error_of(kGood + "dimensionless_rate: 0\n").find("'dimensionless_rate'"),
             std::string::npos);
   EXPECT_NE(error_of(kGood + "discs_per_packing: 0\n").find("'discs_per_packing'"),
             std::string::npos);
