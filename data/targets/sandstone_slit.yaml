@@ -14,6 +14,10 @@ slit_fraction: 0.7     # of those, the fraction installed as slit interfaces
 friction: 1.0          # Coulomb coefficient of slit and broken pairs
 rolling_friction: 1.0  # their rolling resistance (material.rolling_friction)
 discs_per_packing: 6   # Brazilian discs per packing seed; sigma_t is their mean
+# Half the default rate: at 8e-3 this rock's strengths are 0.9 % (sigma_c) and 1.9 % (sigma_t)
+# above their quasi-static values, and they stop moving by 4e-3 (docs/performance.md, "The slit
+# rock's rate"; data/benchmark/calibration_rate_slit.csv).
+dimensionless_rate: 4e-3
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]
 # The elastic search and the two initial strength probes run on packings 1-4 only: nu and
 # E r/k_n scatter by 0.005 and 1.3 % per packing, and those strength probes only set the
