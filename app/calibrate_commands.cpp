@@ -62,6 +62,17 @@ void print_table(const CalibrationTarget& g, const Achieved& a) {
               g.triaxial.sigma_3 / 1e6);
 }
 
+// The rerun against the file's own verification, packing by packing (± a standard error).
+void print_change(const AchievedChange& c) {
+  if (c.E.pairs == 0) return;
+  std::printf(
+      "against the file's values on the %d packings both ran (paired): E %+.2f +- %.2f %%, "
+      "nu %+.4f +- %.4f, sigma_c %+.2f +- %.2f %%, sigma_t %+.2f +- %.2f %%\n",
+      c.E.pairs, 100 * c.E.mean, 100 * c.E.std_error, c.nu.mean, c.nu.std_error,
+      100 * c.sigma_c.mean, 100 * c.sigma_c.std_error, 100 * c.sigma_t.mean,
+      100 * c.sigma_t.std_error);
+}
+
 }  // namespace
 
 int run_calibrate(const CommandLine& cl) {
@@ -114,6 +125,8 @@ int run_calibrate(const CommandLine& cl) {
 int run_verify(const CommandLine& cl) {
   if (cl.threads > 0) omp_set_num_threads(cl.threads);
   const ParamsFile params = read_params(io::ConfigNode::load_file(cl.config));
+  CalibrationSetup setup = params.setup;
+  if (cl.rate > 0.0) setup.dimensionless_rate = cl.rate;
   std::vector<std::uint64_t> seeds = params.verify_seeds;
   if (cl.seeds > 0) {
     seeds.clear();
@@ -133,16 +146,22 @@ int run_verify(const CommandLine& cl) {
   const std::string runs = stem(output) + "_runs";
   fs::create_directories(runs);
   const Achieved a = verify(
-      params.setup, params.micro, seeds, journal, nullptr, nullptr,
+      setup, params.micro, seeds, journal, nullptr, nullptr,
       [tty](const std::string& line) {
         if (tty) std::fprintf(stderr, "%s\n", line.c_str());
       },
       runs);
   const bool within = within_tolerance(params.target, a);
-  io::write_file_atomically(output, verify_report_yaml(params, a, seeds, within));
-  std::printf("%s: %s on %zu fresh packings\n", params.rock.c_str(),
-              within ? "within tolerance" : "OUTSIDE tolerance", seeds.size());
+  const AchievedChange change =
+      params.verified.E.n > 0 ? achieved_change(params.verify_seeds, params.verified, seeds, a)
+                              : AchievedChange{};
+  io::write_file_atomically(
+      output, verify_report_yaml(params, a, seeds, within, setup.dimensionless_rate, change));
+  std::printf("%s: %s on %zu fresh packings at dimensionless rate %g (the file's: %g)\n",
+              params.rock.c_str(), within ? "within tolerance" : "OUTSIDE tolerance", seeds.size(),
+              setup.dimensionless_rate, params.setup.dimensionless_rate);
   print_table(params.target, a);
+  print_change(change);
   std::printf("report: %s (each test's result and curve in %s)\n", output.c_str(), runs.c_str());
   return within ? 0 : 3;
 }

@@ -1,7 +1,9 @@
 #include "app/cli.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
+#include "calibrate/target.hpp"
 #include "io/errors.hpp"
 
 namespace rockdem::app {
@@ -13,6 +15,17 @@ long parse_long(const std::string& flag, const std::string& text, long lo, long 
   if (text.empty() || *end != '\0' || v < lo || v > hi)
     throw io::InputError("command line: " + flag + " '" + text + "' must be an integer in [" +
                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+double parse_double(const std::string& flag, const std::string& text, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+    throw io::InputError("command line: " + flag + " '" + text + "' must be a number in " + range);
+  }
   return v;
 }
 
@@ -84,11 +97,17 @@ std::string usage(const std::string& command) {
            "  --threads N        packings simulated at once (results are identical for any N)\n"
            "  -h, --help         this help\n";
   if (command == "verify")
-    return "usage: rockdem verify PARAMS.yaml [--seeds N] [-o REPORT.yaml] [--threads N]\n"
+    return "usage: rockdem verify PARAMS.yaml [--seeds N] [--rate R] [-o REPORT.yaml]\n"
+           "                     [--threads N]\n"
            "Reruns the full UCS and Brazilian tests of a parameter file on N fresh packings\n"
            "(seeds 1001.., never used in fitting) and compares the means with the targets.\n"
+           "Where it reruns packings the file verified, it also gives the change against the\n"
+           "file's own values, paired packing by packing (change_against_file).\n"
            "Exit codes: 0 within tolerance, 3 outside it, 2 bad input, 1 otherwise.\n"
            "  --seeds N          packings (default: the file's verification seeds)\n"
+           "  --rate R           dimensionless loading rate of the tests, in [1e-4, 0.05]\n"
+           "                     (default: the file's); half the file's rate checks that its\n"
+           "                     strengths are quasi-static\n"
            "  -o REPORT.yaml     report (default results/<params>_verify.yaml)\n"
            "  --threads N        packings simulated at once\n"
            "  -h, --help         this help\n";
@@ -156,6 +175,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--seeds" && c.command == "verify") {
       c.seeds = static_cast<int>(parse_long("--seeds", value("--seeds"), 1, 1000));
+    } else if (a == "--rate" && c.command == "verify") {
+      c.rate = parse_double("--rate", value("--rate"), calibrate::kMinDimensionlessRate,
+                            calibrate::kMaxDimensionlessRate);
     } else if (a == "--seed" && lab) {
       c.seed = parse_long("--seed", value("--seed"), 0, 1L << 40);
     } else if (a == "--restart" && c.command == "cut") {

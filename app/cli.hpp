@@ -15,6 +15,7 @@ struct CommandLine {
   std::optional<long> seed;                               ///< --seed N
   int threads = 0;                                        ///< --threads N (0: OpenMP default)
   int seeds = 0;                                          ///< --seeds N (verify; 0: the file's)
+  double rate = 0;              ///< verify --rate R: dimensionless loading rate [-] (0: the file's)
   std::string bench_sizes;      ///< bench --sizes N,N,... (particle counts)
   std::string bench_threads;    ///< bench --threads N,N,...
   long bench_steps = 0;         ///< bench --steps N (0: the default)

@@ -77,6 +77,20 @@ void emit_errors(YAML::Emitter& y, const CalibrationTarget& g, const Achieved& a
   y << YAML::EndMap;
 }
 
+// Only where the rerun shares packings with the file's verification.
+void emit_change(YAML::Emitter& y, const AchievedChange& c) {
+  if (c.E.pairs == 0) return;
+  y << YAML::Key << "change_against_file" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "pairs" << YAML::Value << c.E.pairs
+    << YAML::Comment("packings rerun that the file verified; changes paired packing by packing");
+  for (const auto& [key, d] : {std::pair{"E", &c.E}, std::pair{"nu", &c.nu},
+                               std::pair{"sigma_c", &c.sigma_c}, std::pair{"sigma_t", &c.sigma_t}})
+    y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean"
+      << YAML::Value << d->mean << YAML::Key << "std_error" << YAML::Value << d->std_error
+      << YAML::EndMap;
+  y << YAML::EndMap << YAML::Comment("relative, nu absolute; std_error 0 with one pair");
+}
+
 void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds) {
   y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (auto s : seeds) y << s;
@@ -242,6 +256,32 @@ void read_triaxial(const io::ConfigNode& root, ParamsFile& f) {
       prism.number("stop_fraction", Range::open(0.0, 1.0), f.setup.triaxial_stop_fraction);
 }
 
+// `achieved.*.values`, one per verification packing; the moduli and strengths are in MPa, the
+// unit params_file writes their means in. A file whose verification ran nothing (empty lists)
+// stores no values.
+void read_verified(const io::ConfigNode& root, ParamsFile& f) {
+  if (!root.has("achieved")) return;
+  const io::ConfigNode a = root.section("achieved");
+  a.allow_keys({"E", "nu", "sigma_c", "sigma_t", "sigma_1"});
+  const auto values = [&](const char* key, io::Range range, double scale) {
+    const io::ConfigNode s = a.section(key);
+    s.allow_keys({"mean", "std", "n", "values"});
+    std::vector<double> v = s.number_list("values", range);
+    if (!v.empty() && v.size() != f.verify_seeds.size())
+      s.fail("values", "has " + std::to_string(v.size()) + " entries, but verification.seeds " +
+                           std::to_string(f.verify_seeds.size()));
+    for (double& x : v) x *= scale;
+    return statistic_of(v);
+  };
+  Achieved v;
+  v.E = values("E", io::Range::positive(), 1e6);
+  v.nu = values("nu", io::Range::closed(-1.0, 1.0), 1.0);
+  v.sigma_c = values("sigma_c", io::Range::positive(), 1e6);
+  v.sigma_t = values("sigma_t", io::Range::positive(), 1e6);
+  if (a.has("sigma_1")) v.sigma_1 = values("sigma_1", io::Range::positive(), 1e6);
+  if (v.E.n > 0 && v.nu.n > 0 && v.sigma_c.n > 0 && v.sigma_t.n > 0) f.verified = v;
+}
+
 }  // namespace
 
 ParamsFile read_params(const io::ConfigNode& root) {
@@ -320,11 +360,13 @@ ParamsFile read_params(const io::ConfigNode& root) {
     if (const std::string bad = disc_packing_out_of_range(*seeds, s.discs_per_packing);
         !bad.empty())
       root.section(section).fail("seeds", bad);
+  read_verified(root, f);
   return f;
 }
 
 std::string verify_report_yaml(const ParamsFile& p, const Achieved& a,
-                               const std::vector<std::uint64_t>& seeds, bool within) {
+                               const std::vector<std::uint64_t>& seeds, bool within,
+                               double dimensionless_rate, const AchievedChange& change) {
   YAML::Emitter y;
   y.SetDoublePrecision(10);
   y << YAML::BeginMap;
@@ -332,7 +374,12 @@ std::string verify_report_yaml(const ParamsFile& p, const Achieved& a,
   y << YAML::Key << "params" << YAML::Value << p.target.source;
   y << YAML::Key << "within_tolerance" << YAML::Value << within;
   emit_seeds(y, "seeds", seeds);
+  y << YAML::Key << "loading" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "dimensionless_rate" << YAML::Value << dimensionless_rate << YAML::Key << "file_rate"
+    << YAML::Value << p.setup.dimensionless_rate << YAML::EndMap
+    << YAML::Comment("the strength tests' rate here and in the file");
   emit_achieved(y, "achieved", a);
+  emit_change(y, change);
   emit_target(y, p.target);
   emit_errors(y, p.target, a);
   y << YAML::Key << "provenance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key

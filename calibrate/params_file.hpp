@@ -5,6 +5,7 @@
 #include <string>
 
 #include "calibrate/calibration.hpp"
+#include "calibrate/paired_change.hpp"
 #include "calibrate/target.hpp"
 
 namespace rockdem::calibrate {
@@ -29,13 +30,18 @@ struct ParamsFile {
   CalibrationSetup setup;
   CalibrationTarget target;  ///< E, nu, sigma_c, sigma_t and tolerance
   std::vector<std::uint64_t> fit_seeds, verify_seeds;
+  /// What the file's own verification measured, one value per verify_seeds packing [Pa], [-]
+  /// (`achieved.*.values`); empty statistics where the file stores none.
+  Achieved verified;
 };
 
 /// Reads and validates PARAMS.yaml; throws io::InputError naming file, key and range.
 ParamsFile read_params(const io::ConfigNode& root);
 
-/// REPORT.yaml of `rockdem verify`: achieved (mean, std, n, values) and target.
+/// REPORT.yaml of `rockdem verify`: the dimensionless rate it ran at, achieved (mean, std, n,
+/// values), target, and, where it reran packings the file verified, `change_against_file`.
 std::string verify_report_yaml(const ParamsFile& params, const Achieved& achieved,
-                               const std::vector<std::uint64_t>& seeds, bool within);
+                               const std::vector<std::uint64_t>& seeds, bool within,
+                               double dimensionless_rate, const AchievedChange& change);
 
 }  // namespace rockdem::calibrate

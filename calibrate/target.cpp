@@ -83,7 +83,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.rolling_friction = root.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   t.discs_per_packing = static_cast<int>(root.integer("discs_per_packing", 1, 64, 1));
   if (root.has("dimensionless_rate"))
-    t.dimensionless_rate = root.number("dimensionless_rate", Range::closed(1e-4, 0.05));
+    t.dimensionless_rate = root.number("dimensionless_rate",
+                                       Range::closed(kMinDimensionlessRate, kMaxDimensionlessRate));
   if (root.has("strength_ratio"))
     t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
   t.triaxial = read_triaxial(root, t.sigma_c);

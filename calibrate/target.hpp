@@ -34,6 +34,11 @@ struct TriaxialTarget {
 inline constexpr long kScreeningFrom = 8;
 inline constexpr long kScreeningDefault = 4;
 
+/// The dimensionless loading rates a target (and `rockdem verify --rate`) may ask for [-]:
+/// below, a test takes millions of steps; above, the strengths are those of a dynamic test.
+inline constexpr double kMinDimensionlessRate = 1e-4;
+inline constexpr double kMaxDimensionlessRate = 0.05;
+
 struct CalibrationTarget {
   std::string rock;    ///< a name for reports
   std::string source;  ///< the file
@@ -56,8 +61,9 @@ struct CalibrationTarget {
   /// Brazilian discs per packing seed, [1, 64] [-]: sigma_t of a packing is their mean
   /// (CalibrationSetup::discs_per_packing).
   int discs_per_packing = 1;
-  /// Dimensionless loading rate of the strength probes and the verification, in [1e-4, 0.05]
-  /// [-] (CalibrationSetup::dimensionless_rate); 0: the default, 8e-3. The file's verification
+  /// Dimensionless loading rate of the strength probes and the verification, in
+  /// [kMinDimensionlessRate, kMaxDimensionlessRate] [-] (CalibrationSetup::dimensionless_rate);
+  /// 0: the default, 8e-3. The file's verification
   /// runs at it too, so the achieved values are those of tests at this rate
   /// (docs/calibration.md, "Loading rate").
   double dimensionless_rate = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -225,6 +226,23 @@ std::vector<long> ConfigNode::integer_list(const std::string& key, long lo, long
     if (end == text.c_str() || *end != '\0' || v < lo || v > hi)
       fail(key, "entry '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
                     std::to_string(hi) + "]");
+    values.push_back(v);
+  }
+  return values;
+}
+
+std::vector<double> ConfigNode::number_list(const std::string& key, Range range) const {
+  if (!has(key)) fail(key, "is missing (a list of numbers in " + range.describe() + ")");
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "must be a list of numbers");
+  std::vector<double> values;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string text = n[k].IsScalar() ? n[k].as<std::string>() : "";
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || !range.contains(v))
+      fail(key, "entry " + std::to_string(k + 1) + " ('" + text + "') is not a number in " +
+                    range.describe());
     values.push_back(v);
   }
   return values;

@@ -59,6 +59,8 @@ class ConfigNode {
   /// A list of integers, each in [lo, hi]; a single integer reads as a list of one.
   std::vector<long> integer_list(const std::string& key, long lo, long hi,
                                  std::vector<long> fallback) const;
+  /// A list of finite numbers, each in `range`; `[]` reads as an empty list.
+  std::vector<double> number_list(const std::string& key, Range range) const;
   std::string text(const std::string& key, std::initializer_list<const char*> allowed,
                    std::optional<std::string> fallback = std::nullopt) const;
   std::string path_text(const std::string& key) const;

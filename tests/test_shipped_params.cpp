@@ -61,6 +61,13 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
       const double got = rerun[key]["values"][0].as<double>();
       const double tolerance = std::string(key) == "nu" ? 0.002 : 0.005 * std::abs(expected);
       EXPECT_NEAR(got, expected, tolerance) << entry.path() << " " << key;
+      // The report pairs the rerun packing with the file's own value of it.
+      if (std::string(key) == "sigma_1") continue;
+      const YAML::Node change = YAML::LoadFile(report.string())["change_against_file"];
+      ASSERT_TRUE(change) << entry.path();
+      EXPECT_EQ(change["pairs"].as<int>(), 1);
+      const double paired = std::string(key) == "nu" ? got - expected : got / expected - 1.0;
+      EXPECT_NEAR(change[key]["mean"].as<double>(), paired, 1e-8) << entry.path() << " " << key;
     }
     // The status the file claims agrees with its own numbers.
     auto stat = [&](const char* key) {

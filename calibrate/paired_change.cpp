@@ -1,0 +1,41 @@
+#include "calibrate/paired_change.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rockdem::calibrate {
+
+PairedChange paired_change(const std::vector<std::uint64_t>& stored_seeds,
+                           const std::vector<double>& stored,
+                           const std::vector<std::uint64_t>& rerun_seeds,
+                           const std::vector<double>& rerun, bool relative) {
+  if (stored.size() != stored_seeds.size() || rerun.size() != rerun_seeds.size())
+    throw std::invalid_argument("paired_change: one value per seed expected");
+  std::vector<double> changes;
+  for (std::size_t i = 0; i < rerun_seeds.size(); ++i)
+    for (std::size_t j = 0; j < stored_seeds.size(); ++j)
+      if (stored_seeds[j] == rerun_seeds[i]) {
+        changes.push_back(relative ? rerun[i] / stored[j] - 1.0 : rerun[i] - stored[j]);
+        break;
+      }
+  PairedChange out;
+  out.pairs = static_cast<int>(changes.size());
+  if (changes.empty()) return out;
+  const Statistic s = statistic_of(changes);
+  out.mean = s.mean;
+  out.std_error = s.n > 1 ? s.std / std::sqrt(static_cast<double>(s.n)) : 0.0;
+  return out;
+}
+
+AchievedChange achieved_change(const std::vector<std::uint64_t>& stored_seeds,
+                               const Achieved& stored,
+                               const std::vector<std::uint64_t>& rerun_seeds,
+                               const Achieved& rerun) {
+  const auto change = [&](const Statistic& a, const Statistic& b, bool relative) {
+    return paired_change(stored_seeds, a.values, rerun_seeds, b.values, relative);
+  };
+  return {change(stored.E, rerun.E, true), change(stored.nu, rerun.nu, false),
+          change(stored.sigma_c, rerun.sigma_c, true), change(stored.sigma_t, rerun.sigma_t, true)};
+}
+
+}  // namespace rockdem::calibrate
