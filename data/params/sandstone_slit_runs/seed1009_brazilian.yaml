@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 12863330.28  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.3065159353  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.8571428571  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.5238095238  # share within R/2; uniform = 0.25
-peak_force: 25257.08994  # N
-peak_strain: 0.009858878923
+sigma_t: 11739721.35  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.2177916658  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 1  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.8125  # share within R/2; uniform = 0.25
+peak_force: 23050.88897  # N
+peak_strain: 0.006149770455
 particles: 1204
 bonds: 6740
 slit_bonds: 4765
 coordination_number: 3.280730897
-broken_bonds: {tensile: 199, shear: 18}
-steps: 27385
-dt: 1.866990295e-07  # s
-dt_critical: 2.074433662e-07  # s
-wall_seconds: 6.69767316
-setup_seconds: 0.003816671
-particle_steps_per_second: 4922835.022
-neighbour_rebuilds: 13
+broken_bonds: {tensile: 166, shear: 8}
+steps: 42586
+dt: 1.867479538e-07  # s
+dt_critical: 2.074977265e-07  # s
+wall_seconds: 8.374250515
+setup_seconds: 0.004840086
+particle_steps_per_second: 6122762.14
+neighbour_rebuilds: 14
 stop_reason: post_peak
-energy: {boundary_work: 8.01402235, initial: 0, kinetic: 0.01024783824, bonds: 0.8051953211, contacts: 2.728913516, damping: 1.433079392, friction: 2.717841872, broken_bonds: 0.3090894456, balance_error: -0.001204759072}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 5.909034726, initial: 0, kinetic: 0.007466341967, bonds: 0.7387589965, contacts: 1.948001959, damping: 0.9407146166, friction: 2.035037567, broken_bonds: 0.232499365, balance_error: -0.001109467179}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,11 +32,11 @@ specimen:
   porosity: 0.3908067964
   mean_overlap: 0.007996410144
   max_overlap: 0.04653473858
-  residual_stress: 41996929.16  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 42014250.64  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 1.577833142  # 1/s
+strain_rate: 0.7983431979  # 1/s
 files:
   curve_csv: seed1009_brazilian_curve.csv
   curve_png: seed1009_brazilian_curve.png
@@ -44,8 +44,8 @@ files:
   breaks_png: seed1009_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 17c58fe-dirty
-  date: 2026-12-20T22:34:22Z
+  commit: 122d152
+  date: 2026-12-21T19:35:55Z
   command: ""
   inputs:
     {}
