@@ -54,18 +54,19 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
           fs::exists(dir / "report_runs" / ("seed1001_" + std::string(test) + "_curve.png")))
           << test;
     const YAML::Node stored = YAML::LoadFile(entry.path().string())["achieved"];
-    const YAML::Node rerun = YAML::LoadFile(report.string())["achieved"];
+    const YAML::Node rerun_report = YAML::LoadFile(report.string());
+    const YAML::Node rerun = rerun_report["achieved"];
+    // The report pairs the rerun packing with the file's own value of it.
+    const YAML::Node change = rerun_report["change_against_file"];
+    ASSERT_TRUE(change) << entry.path();
+    EXPECT_EQ(change["pairs"].as<int>(), 1);
     for (const char* key : {"E", "nu", "sigma_c", "sigma_t", "sigma_1"}) {
       if (!stored[key]) continue;  // sigma_1: only with a triaxial target
       const double expected = stored[key]["values"][0].as<double>();
       const double got = rerun[key]["values"][0].as<double>();
       const double tolerance = std::string(key) == "nu" ? 0.002 : 0.005 * std::abs(expected);
       EXPECT_NEAR(got, expected, tolerance) << entry.path() << " " << key;
-      // The report pairs the rerun packing with the file's own value of it.
-      if (std::string(key) == "sigma_1") continue;
-      const YAML::Node change = YAML::LoadFile(report.string())["change_against_file"];
-      ASSERT_TRUE(change) << entry.path();
-      EXPECT_EQ(change["pairs"].as<int>(), 1);
+      if (std::string(key) == "sigma_1") continue;  // not paired
       const double paired = std::string(key) == "nu" ? got - expected : got / expected - 1.0;
       EXPECT_NEAR(change[key]["mean"].as<double>(), paired, 1e-8) << entry.path() << " " << key;
     }
