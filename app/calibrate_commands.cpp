@@ -71,6 +71,9 @@ void print_change(const AchievedChange& c) {
       c.E.pairs, 100 * c.E.mean, 100 * c.E.std_error, c.nu.mean, c.nu.std_error,
       100 * c.sigma_c.mean, 100 * c.sigma_c.std_error, 100 * c.sigma_t.mean,
       100 * c.sigma_t.std_error);
+  if (c.sigma_1.pairs > 0)
+    std::printf("  and sigma_1 (triaxial) %+.2f +- %.2f %% on %d packings\n", 100 * c.sigma_1.mean,
+                100 * c.sigma_1.std_error, c.sigma_1.pairs);
 }
 
 }  // namespace

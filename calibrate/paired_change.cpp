@@ -34,8 +34,12 @@ AchievedChange achieved_change(const std::vector<std::uint64_t>& stored_seeds,
   const auto change = [&](const Statistic& a, const Statistic& b, bool relative) {
     return paired_change(stored_seeds, a.values, rerun_seeds, b.values, relative);
   };
-  return {change(stored.E, rerun.E, true), change(stored.nu, rerun.nu, false),
-          change(stored.sigma_c, rerun.sigma_c, true), change(stored.sigma_t, rerun.sigma_t, true)};
+  AchievedChange c{change(stored.E, rerun.E, true), change(stored.nu, rerun.nu, false),
+                   change(stored.sigma_c, rerun.sigma_c, true),
+                   change(stored.sigma_t, rerun.sigma_t, true), PairedChange{}};
+  if (stored.sigma_1.n > 0 && rerun.sigma_1.n > 0)
+    c.sigma_1 = change(stored.sigma_1, rerun.sigma_1, true);
+  return c;
 }
 
 }  // namespace rockdem::calibrate

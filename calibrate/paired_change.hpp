@@ -18,6 +18,7 @@ struct PairedChange {
 
 struct AchievedChange {
   PairedChange E, nu, sigma_c, sigma_t;  ///< relative; ν absolute
+  PairedChange sigma_1;  ///< relative; no pairs unless both sides ran the triaxial prisms
 };
 
 /// The change of `rerun` (one value per packing of `rerun_seeds`) against `stored` (one per
@@ -29,7 +30,8 @@ PairedChange paired_change(const std::vector<std::uint64_t>& stored_seeds,
                            const std::vector<std::uint64_t>& rerun_seeds,
                            const std::vector<double>& rerun, bool relative);
 
-/// paired_change for E, σc, σt (relative) and ν (absolute) from the statistics' values.
+/// paired_change for E, σc, σt (relative) and ν (absolute) from the statistics' values, and for
+/// the triaxial σ1 (relative) where both hold values for it.
 AchievedChange achieved_change(const std::vector<std::uint64_t>& stored_seeds,
                                const Achieved& stored,
                                const std::vector<std::uint64_t>& rerun_seeds,

@@ -83,11 +83,14 @@ void emit_change(YAML::Emitter& y, const AchievedChange& c) {
   y << YAML::Key << "change_against_file" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "pairs" << YAML::Value << c.E.pairs
     << YAML::Comment("packings rerun that the file verified; changes paired packing by packing");
-  for (const auto& [key, d] : {std::pair{"E", &c.E}, std::pair{"nu", &c.nu},
-                               std::pair{"sigma_c", &c.sigma_c}, std::pair{"sigma_t", &c.sigma_t}})
+  for (const auto& [key, d] :
+       {std::pair{"E", &c.E}, std::pair{"nu", &c.nu}, std::pair{"sigma_c", &c.sigma_c},
+        std::pair{"sigma_t", &c.sigma_t}, std::pair{"sigma_1", &c.sigma_1}}) {
+    if (d->pairs == 0) continue;  // σ1 where either side ran no triaxial prisms
     y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean"
       << YAML::Value << d->mean << YAML::Key << "std_error" << YAML::Value << d->std_error
       << YAML::EndMap;
+  }
   y << YAML::EndMap << YAML::Comment("relative, nu absolute; std_error 0 with one pair");
 }
 

@@ -36,6 +36,27 @@ TEST(PairedChange, OnePairHasNoStandardErrorAndNoneIsEmpty) {
   EXPECT_THROW(paired_change({7, 8}, {10}, {7}, {11}, true), std::invalid_argument);
 }
 
+TEST(PairedChange, SigmaOneIsPairedOnlyWhereBothSidesRanPrisms) {
+  calibrate::Achieved stored, rerun;
+  for (calibrate::Achieved* a : {&stored, &rerun}) {
+    a->E = calibrate::statistic_of({1e10, 1e10});
+    a->nu = calibrate::statistic_of({0.2, 0.2});
+    a->sigma_c = calibrate::statistic_of({1e8, 1e8});
+    a->sigma_t = calibrate::statistic_of({1e7, 1e7});
+  }
+  EXPECT_EQ(calibrate::achieved_change({1, 2}, stored, {1, 2}, rerun).sigma_1.pairs, 0);
+  // Packing 1: +2 %, packing 2: -1 %; mean +0.5 %, std 0.015 sqrt(2), over sqrt(2): 0.015.
+  stored.sigma_1 = calibrate::statistic_of({2e8, 3e8});
+  EXPECT_EQ(calibrate::achieved_change({1, 2}, stored, {1, 2}, rerun).sigma_1.pairs, 0)
+      << "the rerun ran no prisms";
+  rerun.sigma_1 = calibrate::statistic_of({2.04e8, 2.97e8});
+  const auto c = calibrate::achieved_change({1, 2}, stored, {1, 2}, rerun);
+  EXPECT_EQ(c.sigma_1.pairs, 2);
+  EXPECT_NEAR(c.sigma_1.mean, 0.005, 1e-12);
+  EXPECT_NEAR(c.sigma_1.std_error, 0.015, 1e-12);
+  EXPECT_NEAR(c.sigma_c.mean, 0.0, 1e-15);
+}
+
 namespace {
 
 // A small rock (8 spheres across a 9.6 mm specimen) whose file verified packings 1001 and
@@ -127,4 +148,28 @@ TEST(VerifyRate, BadRateAndBadStoredValuesExitTwo) {
   EXPECT_NE(r.output.find("has 1 entries, but verification.seeds 2"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(VerifyRate, ReportListsSigmaOneOnlyWhenPaired) {
+  const auto dir = ts::scratch("verify-rate-report");
+  ts::write_text(dir / "p.yaml", small_params(""));
+  const calibrate::ParamsFile params =
+      calibrate::read_params(io::ConfigNode::load_file((dir / "p.yaml").string()));
+  calibrate::Achieved a;
+  a.E = calibrate::statistic_of({1e10, 1e10});
+  a.nu = calibrate::statistic_of({0.2, 0.2});
+  a.sigma_c = calibrate::statistic_of({1e8, 1e8});
+  a.sigma_t = calibrate::statistic_of({1e7, 1e7});
+  calibrate::AchievedChange change;
+  for (auto* d : {&change.E, &change.nu, &change.sigma_c, &change.sigma_t}) *d = {2, 0.01, 0.001};
+  const auto report = [&] {
+    return YAML::Load(calibrate::verify_report_yaml(params, a, {1001, 1002}, true, 8e-3, change));
+  };
+  EXPECT_FALSE(report()["change_against_file"]["sigma_1"]);
+  change.sigma_1 = {2, -0.02, 0.004};
+  const YAML::Node with = report()["change_against_file"];
+  ASSERT_TRUE(with["sigma_1"]);
+  EXPECT_DOUBLE_EQ(with["sigma_1"]["mean"].as<double>(), -0.02);
+  EXPECT_DOUBLE_EQ(with["sigma_1"]["std_error"].as<double>(), 0.004);
+  EXPECT_DOUBLE_EQ(with["sigma_t"]["mean"].as<double>(), 0.01);
 }
