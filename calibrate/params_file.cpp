@@ -251,7 +251,8 @@ void read_triaxial(const io::ConfigNode& root, ParamsFile& f) {
   TriaxialTarget& g = f.target.triaxial;
   g.sigma_3 = t.quantity("sigma_3", dim::kPressure, Range::positive());
   g.sigma_1 = t.quantity("sigma_1", dim::kPressure, Range::positive());
-  g.hoek_brown_m = t.number("hoek_brown_m", Range::positive(), 0.0);
+  // write_params leaves m out for a {sigma_3, sigma_1} target; 0 is "none", not a value to check.
+  if (t.has("hoek_brown_m")) g.hoek_brown_m = t.number("hoek_brown_m", Range::positive());
   f.setup.confining_stress = g.sigma_3;
   const io::ConfigNode prism = root.section("specimen").section("triaxial");
   prism.allow_keys({"shape", "width", "height", "stop_fraction"});

@@ -313,6 +313,16 @@ TEST(ParamsFile, TriaxialTargetSurvivesWriteAndRead) {
   const YAML::Node yaml = YAML::LoadFile(path);
   EXPECT_DOUBLE_EQ(yaml["achieved"]["sigma_1"]["values"][0].as<double>(), 221.0);
   EXPECT_NEAR(yaml["errors"]["sigma_1"].as<double>(), 221.0 / 169.0853 - 1.0, 1e-12);
+  // A target that gave sigma_1 itself has no m; the file leaves it out and reads back as none
+  // (until stop 37 reading it failed: the absent m was checked as a value of 0).
+  const std::string given = (dir / "given.yaml").string();
+  CalibrationTarget by_sigma_1 = target;
+  by_sigma_1.triaxial.hoek_brown_m = 0.0;
+  write_params(given, by_sigma_1, options, outcome, {"t.yaml", "calibrate t.yaml", 1, 1.0});
+  EXPECT_FALSE(YAML::LoadFile(given)["triaxial"]["hoek_brown_m"]);
+  const ParamsFile given_back = read_params(rockdem::io::ConfigNode::load_file(given));
+  EXPECT_DOUBLE_EQ(given_back.target.triaxial.sigma_1, 169.0853e6);
+  EXPECT_EQ(given_back.target.triaxial.hoek_brown_m, 0.0);
   // Without a triaxial target the file has none of it, and verify runs no prism.
   const std::string plain = (dir / "plain.yaml").string();
   CalibrationTarget four = target;

@@ -87,9 +87,11 @@ std::string as_achieved(const YAML::Node& report) {
   YAML::Emitter y;
   y.SetDoublePrecision(17);
   y << YAML::BeginMap << YAML::Key << "achieved" << YAML::Value << YAML::BeginMap;
-  for (const char* key : {"E", "nu", "sigma_c", "sigma_t"})
+  for (const char* key : {"E", "nu", "sigma_c", "sigma_t", "sigma_1"}) {
+    if (!report["achieved"][key]) continue;  // σ1 only with a triaxial target
     y << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "values" << YAML::Value
       << YAML::Flow << report["achieved"][key]["values"].as<std::vector<double>>() << YAML::EndMap;
+  }
   y << YAML::EndMap << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -172,4 +174,22 @@ TEST(VerifyRate, ReportListsSigmaOneOnlyWhenPaired) {
   EXPECT_DOUBLE_EQ(with["sigma_1"]["mean"].as<double>(), -0.02);
   EXPECT_DOUBLE_EQ(with["sigma_1"]["std_error"].as<double>(), 0.004);
   EXPECT_DOUBLE_EQ(with["sigma_t"]["mean"].as<double>(), 0.01);
+}
+
+TEST(VerifyRate, PairsTheTriaxialSigmaOneOfAFileWithATriaxialTarget) {
+  const auto dir = ts::scratch("verify-rate-triaxial");
+  const std::string triaxial = "triaxial: {sigma_3: 5 MPa, sigma_1: 80 MPa}\n";
+  const YAML::Node first = verify(dir, "plain", small_params(triaxial), "");
+  ASSERT_TRUE(first["achieved"]["sigma_1"]) << "the verification must run the prisms";
+  const std::string params = small_params(triaxial + as_achieved(first));
+  const YAML::Node fast = verify(dir, "fast", params, " --rate 0.016");
+  const YAML::Node change = fast["change_against_file"];
+  ASSERT_TRUE(change["sigma_1"]);
+  const auto before = first["achieved"]["sigma_1"]["values"].as<std::vector<double>>();
+  const auto after = fast["achieved"]["sigma_1"]["values"].as<std::vector<double>>();
+  ASSERT_EQ(before.size(), 2u);
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_NE(after[0], before[0]) << "the rate must reach the prisms";
+  EXPECT_NEAR(change["sigma_1"]["mean"].as<double>(),
+              0.5 * (after[0] / before[0] + after[1] / before[1]) - 1.0, 1e-9);
 }
