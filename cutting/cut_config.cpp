@@ -106,14 +106,21 @@ void check_block_memory(const ConfigNode& root, const CutConfig& c) {
 
 ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m) {
   const ConfigNode t = root.section("tool");
-  t.allow_keys({"type", "friction", "stiffness", "overlap_limit", "file", "scale", "cone_angle",
-                "tip_radius", "insert_diameter", "insert_length", "shank_diameter", "shank_length",
-                "diameter", "tip_width", "edge_radius", "flank_angle", "hub_width", "segments"});
+  t.allow_keys({"type", "friction", "stiffness", "stiffness_ratio", "overlap_limit", "file",
+                "scale", "cone_angle", "tip_radius", "insert_diameter", "insert_length",
+                "shank_diameter", "shank_length", "diameter", "tip_width", "edge_radius",
+                "flank_angle", "hub_width", "segments"});
   ToolConfig c;
   const std::string type = t.text("type", {"pick", "disc", "stl"});
   c.kind = type == "pick" ? ToolKind::kPick : type == "disc" ? ToolKind::kDisc : ToolKind::kStl;
   c.friction = t.number("friction", Range::closed(0.0, 10.0), 0.3);
-  c.stiffness = t.quantity("stiffness", dim::kStiffness, Range::positive(), m.k_n);
+  // A ratio follows the rock when its file or radius changes; a stiffness in N/m does not.
+  if (t.has("stiffness") && t.has("stiffness_ratio"))
+    t.fail("stiffness_ratio", "give tool.stiffness [N/m] or tool.stiffness_ratio [-], not both");
+  c.stiffness = t.has("stiffness")
+                    ? t.quantity("stiffness", dim::kStiffness, Range::positive())
+                    : m.k_n * t.number("stiffness_ratio",
+                                       Range{0.0, kMaxToolStiffnessRatio, true, false}, 1.0);
   c.overlap_limit = t.number("overlap_limit", Range{0.0, 1.0, true, false}, c.overlap_limit);
   auto& p = c.pick;
   auto& d = c.disc;

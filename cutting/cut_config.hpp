@@ -58,6 +58,10 @@ struct BlockConfig {
   double bottom_thickness(double layer) const { return bottom_layer > 0.0 ? bottom_layer : layer; }
 };
 
+/// Upper bound of `tool.stiffness_ratio` [-]. The critical time step falls as one over the root
+/// of the tool's stiffness, so a 1000x tool already costs about 32x the steps.
+inline constexpr double kMaxToolStiffnessRatio = 1000.0;
+
 struct ToolConfig {
   ToolKind kind = ToolKind::kPick;
   kernel::PickShape pick;
@@ -66,7 +70,9 @@ struct ToolConfig {
   double stl_scale = 1e-3;        ///< kStl: metres per file unit [m]
   kernel::TriangleMesh stl_mesh;  ///< kStl: the file's mesh, read and checked with the config [m]
   double friction = 0.3;          ///< tool-rock Coulomb coefficient [-]
-  double stiffness = 0;           ///< tool-sphere normal stiffness [N/m]; default the rock's k_n
+  /// Tool-sphere normal stiffness [N/m]: `tool.stiffness`, or `tool.stiffness_ratio` [-] times
+  /// the rock's k_n at the case's radius (default 1, in (0, kMaxToolStiffnessRatio]).
+  double stiffness = 0;
   /// Deepest sphere overlap the run tolerates, a fraction of the sphere's radius [-], (0, 1].
   double overlap_limit = 0.5;
 };

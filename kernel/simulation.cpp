@@ -998,8 +998,9 @@ void Simulation::report_tool_penetration(const Tool& t, int sphere, double overl
        "stiffness ("
     << t.stiffness
     << " N/m) holds; a deeper sphere would be pushed out through the tool. Likely cause: a "
-       "rock too strong under confinement for this depth; raise tool.stiffness (for example "
-       "to 10 times the rock's k_n) or lower the depth.";
+       "rock too strong under confinement for this depth; raise tool.stiffness_ratio (the "
+       "tool's stiffness over the rock's k_n, default 1; for example 10) or tool.stiffness, or "
+       "lower the depth.";
   throw InstabilityError(s.str());
 }
 

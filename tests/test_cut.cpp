@@ -79,6 +79,33 @@ TEST(CutConfig, ValidCaseReadsAndRescalesTheMaterialByHuangsScaling) {
   EXPECT_EQ(c.motion.tracks.size(), 1u);
 }
 
+TEST(CutConfig, ToolStiffnessIsTheRocksKnTimesTheRatioOrGivenInNewtonsPerMetre) {
+  const auto tool_stiffness = [](const std::vector<std::pair<std::string, std::string>>& set) {
+    io::ConfigNode root(YAML::Load(kBase), "case.yaml", "");
+    root.set("rock.radius", "2.5 mm");  // k_n 1.25e8 N/m here (Huang's scaling)
+    for (const auto& [key, value] : set) root.set(key, value);
+    return cutting::read_cut_config(root).tool.stiffness;
+  };
+  EXPECT_NEAR(tool_stiffness({}), 1.25e8, 1e-3);
+  EXPECT_NEAR(tool_stiffness({{"tool.stiffness_ratio", "10"}}), 1.25e9, 1e-2);
+  EXPECT_DOUBLE_EQ(tool_stiffness({{"tool.stiffness", "2e9 N/m"}}), 2e9);
+  io::ConfigNode root(YAML::Load(kBase), "case.yaml", "");
+  root.set("tool.stiffness", "2e9 N/m");
+  root.set("tool.stiffness_ratio", "10");
+  try {
+    cutting::read_cut_config(root);
+    ADD_FAILURE() << "both tool.stiffness and tool.stiffness_ratio were accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tool.stiffness_ratio"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
+  }
+  for (const char* bad : {"0", "-1", "2000"}) {
+    const std::string e = cut_error(kBase, "tool.stiffness_ratio", bad);
+    EXPECT_NE(e.find("tool.stiffness_ratio"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("(0, 1000]"), std::string::npos) << bad << ": " << e;
+  }
+}
+
 TEST(CutConfig, BadInputNamesFileKeyAndRange) {
   EXPECT_NE(cut_error(kBase, "motion.depth", "40 mm").find("below 0.8 x block.height"),
             std::string::npos);
