@@ -97,7 +97,9 @@ struct RunState {
   long pass = 0, step = 0, done = 0;  // pass, step within it, steps of all passes so far
   std::vector<long> pass_steps;
   long total_steps = 0;
-  bool pass_open = false;  // the pass's starting values below are set
+  bool pass_open = false;        // the pass's starting values below are set
+  double pass_start_time = 0.0;  // the simulation's time when the pass opened [s]
+  double pass_dt = 0.0;          // the time step the pass's remaining steps are counted in [s]
   double work_before = 0.0;
   long broken_before = 0;
   StatsAccumulator steady;
@@ -161,6 +163,7 @@ void visit_run(kernel::StateVisitor& v, RunState& s) {
   v.value("pass", s.pass), v.value("step", s.step), v.value("done", s.done);
   v.array("pass_steps", s.pass_steps), v.value("total_steps", s.total_steps);
   v.value("pass_open", s.pass_open), v.value("work_before", s.work_before);
+  v.value("pass_start_time", s.pass_start_time), v.value("pass_dt", s.pass_dt);
   v.value("broken_before", s.broken_before);
   v.value("steady_sum", s.steady.sum), v.value("steady_sum2", s.steady.sum2);
   v.value("steady_peak", s.steady.peak), v.value("steady_n", s.steady.n);
@@ -227,6 +230,19 @@ RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& sce
   return state;
 }
 
+// The kernel re-estimates the time step at every neighbour rebuild, and a tool stiffer than the
+// bonds lowers it once spheres reach the tool. The pass's steps were counted at the step it
+// opened with, so after a change the rest are counted again from the time the pass has left:
+// the tool still travels the whole pass, to within half a step, instead of stopping short. A
+// constant step changes nothing. `done` steps of the pass have run.
+void recount_remaining_steps(RunState& st, long& pass_steps, long done, double time_left,
+                             double dt) {
+  const long recounted = done + std::max(0L, std::lround(time_left / dt));
+  st.total_steps += recounted - pass_steps;
+  pass_steps = recounted;
+  st.pass_dt = dt;
+}
+
 }  // namespace
 
 void check_restart(const CutConfig& c, const CutRunFiles& files) { read_run_state(c, files); }
@@ -254,7 +270,6 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
 
   const auto run_start = std::chrono::steady_clock::now();
   auto last_checkpoint = run_start;
-  const double dt = sim.time_step();
   const int passes = static_cast<int>(c.motion.tracks.size());
   const long every = std::max(1L, st.total_steps / c.output.samples);
   const long snapshot_every =
@@ -277,8 +292,15 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
       st.broken_before = static_cast<long>(sim.breaks().size());
       st.steady = {};
       st.moment_sum = Vec3::Zero();
+      // Counted again at the step it opens with: start_fresh counted every pass at the first
+      // step's, and a first pass gets the same count.
+      st.pass_start_time = sim.time();
+      st.pass_dt = sim.time_step();
+      const long counted = std::max(1L, std::lround(scene.duration / st.pass_dt));
+      st.total_steps += counted - st.pass_steps[k];
+      st.pass_steps[k] = counted;
     }
-    const long n = st.pass_steps[k];
+    long& n = st.pass_steps[k];
     while (st.step < n) {
       sim.set_awake(c.sleep.enabled ? awake_near_tool(sim, tool, c.block.height, c.sleep.distance)
                                     : awake_unless_held(sim));
@@ -287,8 +309,13 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
       ForceSample sample;
       sample.pass = k;
       const long chunk = std::min(every, n - st.step);
-      for (long q = 0; q < chunk; ++q, ++st.step, ++st.done) {
+      long q = 0;
+      for (; q < chunk && st.step < n; ++q, ++st.step, ++st.done) {
         sim.step();
+        if (sim.time_step() != st.pass_dt)
+          recount_remaining_steps(st, n, st.step + 1,
+                                  scene.duration - (sim.time() - st.pass_start_time),
+                                  sim.time_step());
         const ForceFrame f = force_frame(c, tool);
         const Vec3 on_tool = tool.reaction;
         const Vec3 components(-on_tool.dot(f.cutting), on_tool.dot(f.normal), on_tool.dot(f.side));
@@ -306,10 +333,10 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
         }
       }
       sim.check_energy_balance();
-      sample.mean /= static_cast<double>(chunk);
-      sample.moment /= static_cast<double>(chunk);
+      sample.mean /= static_cast<double>(q);
+      sample.moment /= static_cast<double>(q);
       sample.time = sim.time();
-      sample.travel = c.motion.speed * dt * st.step;
+      sample.travel = c.motion.speed * (sim.time() - st.pass_start_time);
       sample.touching = tool.touching;
       sample.broken = static_cast<int>(sim.breaks().size());
       sample.asleep = static_cast<double>(sim.asleep_count()) / r.particles;

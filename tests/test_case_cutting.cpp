@@ -64,5 +64,26 @@ void check_case(const std::string& name) {
 }  // namespace
 
 TEST(CaseCutting, ShortLinearPickMatchesReference) { check_case("pick_linear"); }
+
+// A tool 30 times stiffer than the bonds lowers the time step once spheres reach it. The pass
+// was counted in steps at the first step's dt; until stop 37 it ran that count at the smaller
+// step and stopped short (a tenfold tool travelled 63 % of the pass) while the forces CSV
+// reported the whole travel.
+TEST(CaseCutting, StiffToolTravelsTheWholePassWhenTheTimeStepFalls) {
+  YAML::Node reference = YAML::LoadFile(kReference);
+  auto root = rockdem::test_support::reference_config(reference["pick_linear"]);
+  root.set("tool.stiffness_ratio", "30");
+  const auto config = cutting::read_cut_config(root);
+  const auto r = cutting::run_cut(config, {});
+  const double pass_travel = r.passes.back().travel;
+  const double speed = config.motion.speed;
+  ASSERT_FALSE(r.samples.empty());
+  const auto& last = r.samples.back();
+  // One pass from t = 0 (its first step counted the pass): the mean step over the run.
+  const double mean_dt = last.time / static_cast<double>(r.steps);
+  EXPECT_LT(r.dt, 0.95 * mean_dt) << "the step no longer falls here; pick a stiffer tool";
+  EXPECT_NEAR(last.time * speed, pass_travel, 3 * speed * mean_dt) << "the tool stopped short";
+  EXPECT_NEAR(last.travel, pass_travel, 3 * speed * mean_dt) << "the travel column";
+}
 TEST(CaseCutting, ShortDrumPickMatchesReference) { check_case("pick_drum"); }
 TEST(CaseCutting, ShortRollingDiscMatchesReference) { check_case("disc_rolling"); }
