@@ -530,7 +530,7 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
         "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
         "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
         "data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts "
-        "at 5-9x the plain model's force, set by the rolling resistance, docs/cutting.md, "
+        "at 9-14x the plain model's force, set by the rolling resistance, docs/cutting.md, "
         "\"Stop 37\", and is far stronger confined than a typical sandstone, Hoek-Brown m "
         "about 44 against 17; a triaxial: target in TARGET.yaml checks that, docs/calibration.md, "
         "\"Triaxial target\")";
