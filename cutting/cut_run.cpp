@@ -99,7 +99,6 @@ struct RunState {
   long total_steps = 0;
   bool pass_open = false;        // the pass's starting values below are set
   double pass_start_time = 0.0;  // the simulation's time when the pass opened [s]
-  double pass_dt = 0.0;          // the time step the pass's remaining steps are counted in [s]
   double work_before = 0.0;
   long broken_before = 0;
   StatsAccumulator steady;
@@ -163,7 +162,7 @@ void visit_run(kernel::StateVisitor& v, RunState& s) {
   v.value("pass", s.pass), v.value("step", s.step), v.value("done", s.done);
   v.array("pass_steps", s.pass_steps), v.value("total_steps", s.total_steps);
   v.value("pass_open", s.pass_open), v.value("work_before", s.work_before);
-  v.value("pass_start_time", s.pass_start_time), v.value("pass_dt", s.pass_dt);
+  v.value("pass_start_time", s.pass_start_time);
   v.value("broken_before", s.broken_before);
   v.value("steady_sum", s.steady.sum), v.value("steady_sum2", s.steady.sum2);
   v.value("steady_peak", s.steady.peak), v.value("steady_n", s.steady.n);
@@ -214,6 +213,10 @@ RunState resume(const CutConfig& c, const CutRunFiles& files, CutScene& scene) {
   return state;
 }
 
+long pass_step_count(double duration, double dt) {
+  return std::max(1L, std::lround(duration / dt));
+}
+
 // A fresh run: the first step builds the lists and the time step; pass lengths follow.
 RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& scene) {
   RunState state;
@@ -223,7 +226,7 @@ RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& sce
   const double dt = sim.time_step();
   for (std::size_t k = 0; k < c.motion.tracks.size(); ++k) {
     if (k > 0) start_pass(c, scene, static_cast<int>(k));
-    state.pass_steps.push_back(std::max(1L, std::lround(scene.duration / dt)));
+    state.pass_steps.push_back(pass_step_count(scene.duration, dt));
     state.total_steps += state.pass_steps.back();
   }
   start_pass(c, scene, 0);
@@ -231,16 +234,15 @@ RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& sce
 }
 
 // The kernel re-estimates the time step at every neighbour rebuild, and a tool stiffer than the
-// bonds lowers it once spheres reach the tool. The pass's steps were counted at the step it
-// opened with, so after a change the rest are counted again from the time the pass has left:
-// the tool still travels the whole pass, to within half a step, instead of stopping short. A
-// constant step changes nothing. `done` steps of the pass have run.
+// bonds lowers it once spheres reach the tool. A pass's steps are counted at the step it opens
+// with, so after a change the rest are counted again from the time the pass has left: the tool
+// still travels the whole pass, to within half a step, instead of stopping short. A constant
+// step changes nothing. `done` steps of the pass have run.
 void recount_remaining_steps(RunState& st, long& pass_steps, long done, double time_left,
                              double dt) {
   const long recounted = done + std::max(0L, std::lround(time_left / dt));
   st.total_steps += recounted - pass_steps;
   pass_steps = recounted;
-  st.pass_dt = dt;
 }
 
 }  // namespace
@@ -295,12 +297,14 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
       // Counted again at the step it opens with: start_fresh counted every pass at the first
       // step's, and a first pass gets the same count.
       st.pass_start_time = sim.time();
-      st.pass_dt = sim.time_step();
-      const long counted = std::max(1L, std::lround(scene.duration / st.pass_dt));
+      const long counted = pass_step_count(scene.duration, sim.time_step());
       st.total_steps += counted - st.pass_steps[k];
       st.pass_steps[k] = counted;
     }
     long& n = st.pass_steps[k];
+    // The step the rest of the pass is counted in; a checkpoint is written between steps, where
+    // it equals the kernel's, so a resumed run starts from the kernel's.
+    double counted_dt = sim.time_step();
     while (st.step < n) {
       sim.set_awake(c.sleep.enabled ? awake_near_tool(sim, tool, c.block.height, c.sleep.distance)
                                     : awake_unless_held(sim));
@@ -312,10 +316,11 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
       long q = 0;
       for (; q < chunk && st.step < n; ++q, ++st.step, ++st.done) {
         sim.step();
-        if (sim.time_step() != st.pass_dt)
+        if (sim.time_step() != counted_dt) {
+          counted_dt = sim.time_step();
           recount_remaining_steps(st, n, st.step + 1,
-                                  scene.duration - (sim.time() - st.pass_start_time),
-                                  sim.time_step());
+                                  scene.duration - (sim.time() - st.pass_start_time), counted_dt);
+        }
         const ForceFrame f = force_frame(c, tool);
         const Vec3 on_tool = tool.reaction;
         const Vec3 components(-on_tool.dot(f.cutting), on_tool.dot(f.normal), on_tool.dot(f.side));

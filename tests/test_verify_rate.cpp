@@ -13,6 +13,20 @@
 using namespace rockdem;
 using calibrate::paired_change;
 
+namespace {
+
+// Two packings with the same E, ν, σc and σt each, and no triaxial σ1.
+calibrate::Achieved two_equal_packings() {
+  calibrate::Achieved a;
+  a.E = calibrate::statistic_of({1e10, 1e10});
+  a.nu = calibrate::statistic_of({0.2, 0.2});
+  a.sigma_c = calibrate::statistic_of({1e8, 1e8});
+  a.sigma_t = calibrate::statistic_of({1e7, 1e7});
+  return a;
+}
+
+}  // namespace
+
 TEST(PairedChange, PairsOnlyThePackingsBothHold) {
   // Packing 1002: +1 %; 1003: -1 %; 1001 and 1004 have no partner.
   const auto c =
@@ -37,13 +51,7 @@ TEST(PairedChange, OnePairHasNoStandardErrorAndNoneIsEmpty) {
 }
 
 TEST(PairedChange, SigmaOneIsPairedOnlyWhereBothSidesRanPrisms) {
-  calibrate::Achieved stored, rerun;
-  for (calibrate::Achieved* a : {&stored, &rerun}) {
-    a->E = calibrate::statistic_of({1e10, 1e10});
-    a->nu = calibrate::statistic_of({0.2, 0.2});
-    a->sigma_c = calibrate::statistic_of({1e8, 1e8});
-    a->sigma_t = calibrate::statistic_of({1e7, 1e7});
-  }
+  calibrate::Achieved stored = two_equal_packings(), rerun = two_equal_packings();
   EXPECT_EQ(calibrate::achieved_change({1, 2}, stored, {1, 2}, rerun).sigma_1.pairs, 0);
   // Packing 1: +2 %, packing 2: -1 %; mean +0.5 %, std 0.015 sqrt(2), over sqrt(2): 0.015.
   stored.sigma_1 = calibrate::statistic_of({2e8, 3e8});
@@ -157,11 +165,7 @@ TEST(VerifyRate, ReportListsSigmaOneOnlyWhenPaired) {
   ts::write_text(dir / "p.yaml", small_params(""));
   const calibrate::ParamsFile params =
       calibrate::read_params(io::ConfigNode::load_file((dir / "p.yaml").string()));
-  calibrate::Achieved a;
-  a.E = calibrate::statistic_of({1e10, 1e10});
-  a.nu = calibrate::statistic_of({0.2, 0.2});
-  a.sigma_c = calibrate::statistic_of({1e8, 1e8});
-  a.sigma_t = calibrate::statistic_of({1e7, 1e7});
+  const calibrate::Achieved a = two_equal_packings();
   calibrate::AchievedChange change;
   for (auto* d : {&change.E, &change.nu, &change.sigma_c, &change.sigma_t}) *d = {2, 0.01, 0.001};
   const auto report = [&] {
