@@ -115,9 +115,12 @@ ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m)
   c.kind = type == "pick" ? ToolKind::kPick : type == "disc" ? ToolKind::kDisc : ToolKind::kStl;
   c.friction = t.number("friction", Range::closed(0.0, 10.0), 0.3);
   // A ratio follows the rock when its file or radius changes; a stiffness in N/m does not.
-  if (t.has("stiffness") && t.has("stiffness_ratio"))
+  // Where one comes from the case file and the other from --set, the command line wins.
+  const bool both = t.has("stiffness") && t.has("stiffness_ratio");
+  if (both && t.overridden("stiffness") == t.overridden("stiffness_ratio"))
     t.fail("stiffness_ratio", "give tool.stiffness [N/m] or tool.stiffness_ratio [-], not both");
-  c.stiffness = t.has("stiffness")
+  const bool absolute = both ? t.overridden("stiffness") : t.has("stiffness");
+  c.stiffness = absolute
                     ? t.quantity("stiffness", dim::kStiffness, Range::positive())
                     : m.k_n * t.number("stiffness_ratio",
                                        Range{0.0, kMaxToolStiffnessRatio, true, false}, 1.0);

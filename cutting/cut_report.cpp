@@ -256,7 +256,9 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << e.kinetic << YAML::Key << "bonds" << YAML::Value << e.bond_elastic << YAML::Key << "contacts"
     << YAML::Value << e.contact_elastic << YAML::Key << "damping" << YAML::Value << e.damping
     << YAML::Key << "friction" << YAML::Value << e.friction << YAML::Key << "broken_bonds"
-    << YAML::Value << e.broken << YAML::Key << "frozen" << YAML::Value << e.frozen << YAML::Key
+    << YAML::Value << e.broken << YAML::Key << "frozen" << YAML::Value << e.frozen() << YAML::Key
+    << "frozen_asleep" << YAML::Value << e.asleep << YAML::Key << "frozen_escaped" << YAML::Value
+    << e.escaped << YAML::Key << "frozen_swept" << YAML::Value << e.swept << YAML::Key
     << "boundary_springs" << YAML::Value << e.boundary_elastic << YAML::Key << "balance_error"
     << YAML::Value << e.balance_error() << YAML::EndMap << YAML::Comment("J");
   y << YAML::Key << "block" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key

@@ -12,7 +12,7 @@ namespace rockdem::io {
 namespace {
 
 using kernel::Vec3;
-constexpr const char* kFormat = "rockdem-checkpoint-3";
+constexpr const char* kFormat = "rockdem-checkpoint-4";
 
 // Shared by both directions: where in the group tree the visitor is.
 class Hdf5Visitor : public kernel::StateVisitor {

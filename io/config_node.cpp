@@ -100,6 +100,10 @@ void ConfigNode::set(const std::string& dotted_key, const std::string& value) {
   overrides_->insert(dotted(dotted_key));
 }
 
+bool ConfigNode::overridden(const std::string& key) const {
+  return overrides_->count(dotted(key)) != 0;
+}
+
 std::string ConfigNode::dotted(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }

@@ -66,6 +66,8 @@ class ConfigNode {
   std::string path_text(const std::string& key) const;
   bool flag(const std::string& key, bool fallback) const;
 
+  /// True when `key` was set on the command line (set()), not read from the file.
+  bool overridden(const std::string& key) const;
   const std::string& file() const { return file_; }
   /// "FILE: key 'a.b' (line N)" for messages.
   std::string where(const std::string& key) const;

@@ -182,7 +182,7 @@ void Simulation::set_awake(const std::vector<unsigned char>& awake) {
     const unsigned char sleep = awake[a] || reachable[a] ? 0 : 1;
     if (sleep && !asleep_[a]) {
       if (initial_energy_ >= 0.0)  // before the first step it never entered the budget
-        frozen_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
+        asleep_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
                           0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
       p.velocity[a].setZero();
       p.angular_velocity[a].setZero();
@@ -220,15 +220,15 @@ void Simulation::remove_from_play(const std::vector<int>& spheres) {
   for (int a : spheres) {
     if (a < 0 || a >= static_cast<int>(p.size()))
       throw std::invalid_argument("remove_from_play: no sphere " + std::to_string(a));
-    frozen_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
-                      0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
+    swept_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
+                     0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
     p.velocity[a].setZero();
     p.angular_velocity[a].setZero();
     p.fixed[a] = 1;
     removed_[a] = 1;
   }
   rebuild();  // drops their contacts now, so that the energy they held can be booked
-  frozen_energy_ += contacts_before - contact_energy();
+  swept_energy_ += contacts_before - contact_energy();
 }
 
 int Simulation::removed_count() const {
@@ -946,8 +946,8 @@ void Simulation::freeze_escaped() {
     if (p.velocity[a].norm() > options_.escape_speed_limit)
       report_instability(static_cast<int>(a), "left the domain implausibly fast");
     p.fixed[a] = 1;
-    frozen_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
-                      0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
+    escaped_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
+                       0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
     p.velocity[a].setZero();
     p.angular_velocity[a].setZero();
     ++escaped_;
@@ -1180,7 +1180,9 @@ EnergyBudget Simulation::energy() const {
   for (double e : damping_work_) b.damping += e;
   b.friction = friction_work_;
   b.broken = broken_energy_;
-  b.frozen = frozen_energy_;
+  b.asleep = asleep_energy_;
+  b.escaped = escaped_energy_;
+  b.swept = swept_energy_;
   b.boundary_elastic = anchor_spring_energy();
   return b;
 }
@@ -1188,7 +1190,7 @@ EnergyBudget Simulation::energy() const {
 double EnergyBudget::balance_error() const {
   const double in = boundary_work + initial;
   const double out = kinetic + bond_elastic + contact_elastic + damping + friction + broken +
-                     frozen + boundary_elastic;
+                     frozen() + boundary_elastic;
   return in > 0.0 ? (out - in) / in : 0.0;
 }
 

@@ -75,9 +75,9 @@ struct PassSeconds {
 
 /// Where the work done on the spheres has gone [J]. With W the boundary work and E0 the
 /// initial kinetic + elastic energy, W + E0 = kinetic + bond + contact + damping + friction +
-/// broken; balance_error() is the relative mismatch. Plastic rolling counts as friction and the
-/// rolling springs as contact energy; viscous dissipation is not itemised (off by default):
-/// with it on, it shows as error.
+/// broken + frozen() + boundary_elastic; balance_error() is the relative mismatch. Plastic rolling
+/// counts as friction and the rolling springs as contact energy; viscous dissipation is not
+/// itemised (off by default): with it on, it shows as error.
 struct EnergyBudget {
   double boundary_work = 0;     ///< work of the moving walls and tools on the spheres
   double initial = 0;           ///< kinetic + elastic energy at the first step
@@ -88,8 +88,15 @@ struct EnergyBudget {
   double friction = 0;          ///< dissipated by Coulomb sliding and plastic rolling
   double broken = 0;            ///< released by breaking bonds (less what their contacts keep)
   double boundary_elastic = 0;  ///< stored in the springs of anchored spheres (add_anchor)
-  /// Kinetic energy removed from spheres put to sleep (set_awake) or frozen on escape.
-  double frozen = 0;
+  /// Kinetic energy of spheres as they were put to sleep (set_awake).
+  double asleep = 0;
+  /// Kinetic energy of spheres frozen on leaving the domain (options.freeze_escaped).
+  double escaped = 0;
+  /// Kinetic energy of spheres taken out of play (remove_from_play) and the elastic energy of
+  /// the contacts they left: debris swept away between cutting passes.
+  double swept = 0;
+  /// Energy taken out of the scene with spheres that stop for good or for a while.
+  double frozen() const { return asleep + escaped + swept; }
   double balance_error() const;
 };
 
@@ -140,7 +147,7 @@ class Simulation {
   /// Puts to sleep every sphere whose flag is 0 and wakes those whose flag is 1. A sleeping
   /// sphere is held where it is at zero velocity, skips integration, and the bonds and contacts
   /// between two sleeping spheres keep their last force instead of being recomputed: exact,
-  /// since neither end moves. Its kinetic energy is booked as `frozen`. A sphere a tool may
+  /// since neither end moves. Its kinetic energy is booked as `asleep`. A sphere a tool may
   /// touch before the next neighbour build (on its candidate list) is never put to sleep, and
   /// is woken at the build that finds it, whatever the flags say. For far-field rock
   /// that a tool has not reached (or has left behind): the cost follows the active region.
@@ -150,7 +157,7 @@ class Simulation {
   /// Takes spheres out of play for good, where they are: they stop, are held, and touch
   /// nothing any more (no sphere, wall or tool contacts); bonds among them stay, unstressed
   /// from then on. For debris swept away between the passes of a cutting test. Their kinetic
-  /// energy and that of the contacts they leave are booked as `frozen`. Remove whole detached
+  /// energy and that of the contacts they leave are booked as `swept`. Remove whole detached
   /// clusters: an intact bond to a sphere still in play would hold that sphere in place.
   void remove_from_play(const std::vector<int>& spheres);
   /// Spheres taken out of play (remove_from_play).
@@ -313,7 +320,9 @@ class Simulation {
   std::vector<double> damping_work_;
   double friction_work_ = 0.0;
   double broken_energy_ = 0.0;
-  double frozen_energy_ = 0.0;
+  double asleep_energy_ = 0.0;   // EnergyBudget::asleep
+  double escaped_energy_ = 0.0;  // EnergyBudget::escaped
+  double swept_energy_ = 0.0;    // EnergyBudget::swept
   double initial_energy_ = -1.0;
 };
 

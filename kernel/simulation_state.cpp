@@ -163,7 +163,9 @@ void Simulation::visit_state(StateVisitor& v) {
   v.value("boundary_work", boundary_work_);
   v.value("friction_work", friction_work_);
   v.value("broken_energy", broken_energy_);
-  v.value("frozen_energy", frozen_energy_);
+  v.value("asleep_energy", asleep_energy_);
+  v.value("escaped_energy", escaped_energy_);
+  v.value("swept_energy", swept_energy_);
   v.value("initial_energy", initial_energy_);
   if (!v.loading()) return;
   const auto n = particles_.size();

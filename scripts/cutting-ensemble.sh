@@ -16,7 +16,7 @@
 #   EXTRA (overrides for every variant, e.g. "--set motion.depth=4mm"; no spaces inside values).
 #   FIRST_SEED (default 1): the packings are FIRST_SEED .. FIRST_SEED + SEEDS - 1, so that an
 #   ensemble can be extended into the same folder; the CSV and the means cover every cut there.
-# Writes OUTPUT_FOLDER/ensemble.csv (one row per cut: forces, wall time, how far the damage
+# Writes OUTPUT_FOLDER/ensemble.csv (one row per cut in the folder, whichever call made it: forces, wall time, how far the damage
 # reached and how close it came to the held layers) and prints means and standard errors, and
 # each variant paired against the first (per-packing ratio of the cutting force).
 set -euo pipefail
@@ -71,15 +71,25 @@ damage() {
     on { v[$1] = $2 } END { printf "%s,%s,%s,%s", v["lateral_max:"], v["depth_max:"],
       v["side_clearance:"], v["bottom_clearance:"] }' "$1"
 }
+# Every cut in the folder goes into the CSV, the named variants first: an ensemble extended one
+# variant at a time still yields the whole table.
+collected=$variants
+for f in "$out"/*_seed*.yaml; do
+  [ -e "$f" ] || continue
+  v=$(basename "$f")
+  v=${v%_seed*}
+  case " $collected " in *" $v "*) ;; *) collected="$collected $v" ;; esac
+done
 echo "variant,seed,cutting_N,normal_N,side_N,wall_s,damage_lateral_m,damage_depth_m,side_clearance_m,bottom_clearance_m" \
-  > "$out/ensemble.csv"
-for v in $variants; do
+  > "$out/ensemble.csv.tmp"
+for v in $collected; do
   for f in $(ls "$out/${v}"_seed*.yaml | sort -V); do
     s=${f##*_seed}
     s=${s%.yaml}
-    echo "$v,$s,$(forces "$f"),$(wall "$f"),$(damage "$f")" >> "$out/ensemble.csv"
+    echo "$v,$s,$(forces "$f"),$(wall "$f"),$(damage "$f")" >> "$out/ensemble.csv.tmp"
   done
 done
+mv "$out/ensemble.csv.tmp" "$out/ensemble.csv"
 awk -F, 'NR > 1 { n[$1]++; c[$1] += $3; cc[$1] += $3 * $3; m[$1] += $4; mm[$1] += $4 * $4 }
   END { for (v in n) { mc = c[v] / n[v]; mn = m[v] / n[v];
     sc = sqrt((cc[v] / n[v] - mc * mc) * n[v] / (n[v] - 1) / n[v]);

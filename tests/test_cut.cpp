@@ -99,6 +99,22 @@ TEST(CutConfig, ToolStiffnessIsTheRocksKnTimesTheRatioOrGivenInNewtonsPerMetre) 
     EXPECT_NE(std::string(e.what()).find("tool.stiffness_ratio"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
   }
+  // A case file's ratio gives way to a stiffness set on the command line, and the reverse.
+  YAML::Node file_node = YAML::Load(kBase);
+  file_node["tool"]["stiffness_ratio"] = 10;
+  io::ConfigNode from_file(file_node, "case.yaml", "");
+  from_file.set("rock.radius", "2.5 mm");
+  EXPECT_NEAR(cutting::read_cut_config(from_file).tool.stiffness, 1.25e9, 1e-2);
+  from_file.set("tool.stiffness", "2e9 N/m");
+  EXPECT_DOUBLE_EQ(cutting::read_cut_config(from_file).tool.stiffness, 2e9);
+  YAML::Node absolute_node = YAML::Load(kBase);
+  absolute_node["tool"]["stiffness"] = "2e9 N/m";
+  io::ConfigNode absolute_file(absolute_node, "case.yaml", "");
+  absolute_file.set("rock.radius", "2.5 mm");
+  absolute_file.set("tool.stiffness_ratio", "3");
+  EXPECT_NEAR(cutting::read_cut_config(absolute_file).tool.stiffness, 3.75e8, 1e-3);
+  absolute_node["tool"]["stiffness_ratio"] = 3;  // both in the file: refused
+  EXPECT_NE(cut_error(YAML::Dump(absolute_node), "", "").find("not both"), std::string::npos);
   for (const char* bad : {"0", "-1", "2000"}) {
     const std::string e = cut_error(kBase, "tool.stiffness_ratio", bad);
     EXPECT_NE(e.find("tool.stiffness_ratio"), std::string::npos) << bad << ": " << e;
@@ -308,7 +324,7 @@ TEST(Sleep, AsleepSpheresSkipWorkWithoutChangingTheAwakeOnes) {
     EXPECT_EQ(sleeping->particles().position[k], reference->particles().position[k]) << k;
   EXPECT_EQ(sleeping->particles().position[11], start);
   EXPECT_EQ(sleeping->asleep_count(), 6);
-  EXPECT_EQ(sleeping->energy().frozen, 0.0);  // asleep before the first step: nothing lost
+  EXPECT_EQ(sleeping->energy().frozen(), 0.0);  // asleep before the first step: nothing lost
   EXPECT_LT(std::abs(sleeping->energy().balance_error()), 1e-3);
 }
 
@@ -413,7 +429,7 @@ TEST(CutFrame, DrumTipIsTheVertexFarthestFromTheAxisWhereverTheDrumHasTurned) {
 TEST(RemoveFromPlay, RemovedSpheresTouchNothingAndTheirEnergyIsBooked) {
   // Two overlapping unbonded spheres pushing apart; the second is taken out of play. From then
   // on the first feels nothing (coasts at constant speed: no damping), the second stays put,
-  // and the energy it held (kinetic and the contact's) is booked as frozen: the balance holds.
+  // and the energy it held (kinetic and the contact's) is booked as swept: the balance holds.
   kernel::Particles p;
   p.add(Vec3(0, 0, 0), 1e-3, 2500);
   p.add(Vec3(1.9e-3, 0, 0), 1e-3, 2500);
@@ -431,8 +447,9 @@ TEST(RemoveFromPlay, RemovedSpheresTouchNothingAndTheirEnergyIsBooked) {
   s.remove_from_play({1});
   EXPECT_EQ(s.removed_count(), 1);
   EXPECT_EQ(s.contact_energy(), 0.0);
-  EXPECT_GT(s.energy().frozen, contact_before);
-  EXPECT_LT(s.energy().frozen, contact_before + kinetic_before);
+  EXPECT_GT(s.energy().swept, contact_before);
+  EXPECT_LT(s.energy().swept, contact_before + kinetic_before);
+  EXPECT_EQ(s.energy().asleep + s.energy().escaped, 0.0);  // the other two ways stay apart
   const Vec3 where = s.particles().position[1];
   s.run(1);
   const Vec3 coasting = s.particles().velocity[0];
@@ -441,4 +458,55 @@ TEST(RemoveFromPlay, RemovedSpheresTouchNothingAndTheirEnergyIsBooked) {
   EXPECT_EQ(s.particles().velocity[0], coasting);
   EXPECT_NEAR(s.energy().balance_error(), error_before, 1e-6) << error_before;
   EXPECT_THROW(s.remove_from_play({7}), std::invalid_argument);
+}
+
+TEST(EnergyBudget, ASpherePutToSleepBooksItsKineticEnergyAsAsleep) {
+  // A lone sphere translating and spinning (no contacts, no damping) is put to sleep: all its
+  // kinetic energy moves to `asleep`, nothing to the other two frozen items.
+  kernel::Particles p;
+  p.add(Vec3(0, 0, 0), 1e-3, 2500);
+  p.add(Vec3(0.01, 0, 0), 1e-3, 2500);
+  p.velocity[0] = Vec3(0.3, -0.1, 0.2);
+  p.angular_velocity[0] = Vec3(0, 50, 0);
+  kernel::SimulationOptions o;
+  o.bond = {1e6, 4e5, 50, 40, 0};
+  o.local_damping = 0.0;
+  kernel::Simulation s(std::move(p), o);
+  s.run(10);
+  const double kinetic = s.energy().kinetic;
+  ASSERT_GT(kinetic, 0.0);
+  s.set_awake({0, 1});
+  const auto e = s.energy();
+  EXPECT_NEAR(e.asleep, kinetic, 1e-12 * kinetic);
+  EXPECT_EQ(e.escaped + e.swept, 0.0);
+  EXPECT_EQ(e.kinetic, 0.0);
+  EXPECT_NEAR(e.balance_error(), 0.0, 1e-9);
+}
+
+TEST(EnergyBudget, ASphereLeavingTheDomainIsFrozenAndBookedAsEscaped) {
+  // With freeze_escaped a sphere coasting out of the domain stops where it crossed, counts as
+  // escaped, and its kinetic energy is booked as `escaped`: the balance still closes.
+  kernel::Particles p;
+  p.add(Vec3(0, 0, 0), 1e-3, 2500);
+  p.add(Vec3(8e-3, 0, 0), 1e-3, 2500);
+  p.velocity[1] = Vec3(2.0, 0, 0);
+  kernel::SimulationOptions o;
+  o.bond = {1e6, 4e5, 50, 40, 0};
+  o.local_damping = 0.0;
+  o.domain = Eigen::AlignedBox3d(Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01));
+  o.freeze_escaped = true;
+  o.max_escaped_fraction = 0.5;  // one sphere of two may leave
+  kernel::Simulation s(std::move(p), o);
+  s.run(1);
+  const double kinetic = s.energy().kinetic;
+  for (int k = 0; k < 1000 && s.escaped_count() == 0; ++k) s.run(10);
+  ASSERT_EQ(s.escaped_count(), 1);
+  const auto e = s.energy();
+  EXPECT_NEAR(e.escaped, kinetic, 1e-12 * kinetic);  // no force acted: the speed never changed
+  EXPECT_EQ(e.asleep + e.swept, 0.0);
+  EXPECT_NEAR(e.balance_error(), 0.0, 1e-9);
+  const Vec3 where = s.particles().position[1];
+  EXPECT_GT(where.x(), 0.01);
+  s.run(100);
+  EXPECT_EQ(s.particles().position[1], where);
 }

@@ -19,6 +19,7 @@ tool:
   hub_width: 60 mm
   segments: 360
   friction: 0.1         # steel ring on granite: low (lubricated by fines)
+  stiffness_ratio: 2    # x the rock's k_n: a rigid facet in Yade's convention; the thrust is 11 % low at 1x and no higher at 3x or 10x (docs/cutting.md, "Stop 39")
 motion:
   type: rolling
   rolling: tied         # rotation tied to travel (rolling without slip); 'free' integrates it

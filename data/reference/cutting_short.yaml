@@ -19,4 +19,4 @@ disc_rolling:
   config: cases/disc_granite/disc.yaml
   overrides: {rock.params: ../../data/params/sandstone.yaml, rock.radius: 2 mm, block.length: 60 mm, block.width: 60 mm, block.height: 24 mm, tool.diameter: 150 mm, tool.hub_width: 30 mm, tool.segments: 120, motion.depth: 4 mm, motion.passes: 1, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02, deepest_tool_overlap: 0.25}
-  expected: {particles: 1512, bonds: 5175, mean_cutting: 7764.6169768240325, mean_normal: 27822.304941911661, broken_bonds: 1197, deepest_tool_overlap: 0.22054436116344406}
+  expected: {particles: 1512, bonds: 5175, mean_cutting: 10613.618340231937, mean_normal: 41008.565274891611, broken_bonds: 1288, deepest_tool_overlap: 0.12661925013890768}
