@@ -120,10 +120,9 @@ ToolConfig read_tool(const ConfigNode& root, const calibrate::MaterialConfig& m)
   if (both && t.overridden("stiffness") == t.overridden("stiffness_ratio"))
     t.fail("stiffness_ratio", "give tool.stiffness [N/m] or tool.stiffness_ratio [-], not both");
   const bool absolute = both ? t.overridden("stiffness") : t.has("stiffness");
-  c.stiffness = absolute
-                    ? t.quantity("stiffness", dim::kStiffness, Range::positive())
-                    : m.k_n * t.number("stiffness_ratio",
-                                       Range{0.0, kMaxToolStiffnessRatio, true, false}, 1.0);
+  c.stiffness = absolute ? t.quantity("stiffness", dim::kStiffness, Range::positive())
+                         : m.k_n * t.number("stiffness_ratio",
+                                            Range{0.0, kMaxToolStiffnessRatio, true, false}, 1.0);
   c.overlap_limit = t.number("overlap_limit", Range{0.0, 1.0, true, false}, c.overlap_limit);
   auto& p = c.pick;
   auto& d = c.disc;
