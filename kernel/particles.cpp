@@ -31,9 +31,7 @@ void Particles::reserve(std::size_t n) {
 
 double Particles::kinetic_energy() const {
   double e = 0.0;
-  for (std::size_t i = 0; i < size(); ++i)
-    e += 0.5 * mass[i] * velocity[i].squaredNorm() +
-         0.5 * inertia[i] * angular_velocity[i].squaredNorm();
+  for (std::size_t i = 0; i < size(); ++i) e += kinetic_energy(i);
   return e;
 }
 

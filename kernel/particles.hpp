@@ -27,6 +27,11 @@ struct Particles {
   void reserve(std::size_t n);
   /// Sum of 1/2 m v^2 + 1/2 J w^2 [J] with the stored (half-step) velocities.
   double kinetic_energy() const;
+  /// The same for sphere i alone [J].
+  double kinetic_energy(std::size_t i) const {
+    return 0.5 * mass[i] * velocity[i].squaredNorm() +
+           0.5 * inertia[i] * angular_velocity[i].squaredNorm();
+  }
 };
 
 }  // namespace rockdem::kernel

@@ -182,8 +182,7 @@ void Simulation::set_awake(const std::vector<unsigned char>& awake) {
     const unsigned char sleep = awake[a] || reachable[a] ? 0 : 1;
     if (sleep && !asleep_[a]) {
       if (initial_energy_ >= 0.0)  // before the first step it never entered the budget
-        asleep_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
-                          0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
+        asleep_energy_ += p.kinetic_energy(a);
       p.velocity[a].setZero();
       p.angular_velocity[a].setZero();
     }
@@ -220,8 +219,7 @@ void Simulation::remove_from_play(const std::vector<int>& spheres) {
   for (int a : spheres) {
     if (a < 0 || a >= static_cast<int>(p.size()))
       throw std::invalid_argument("remove_from_play: no sphere " + std::to_string(a));
-    swept_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
-                     0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
+    swept_energy_ += p.kinetic_energy(a);
     p.velocity[a].setZero();
     p.angular_velocity[a].setZero();
     p.fixed[a] = 1;
@@ -946,8 +944,7 @@ void Simulation::freeze_escaped() {
     if (p.velocity[a].norm() > options_.escape_speed_limit)
       report_instability(static_cast<int>(a), "left the domain implausibly fast");
     p.fixed[a] = 1;
-    escaped_energy_ += 0.5 * p.mass[a] * p.velocity[a].squaredNorm() +
-                       0.5 * p.inertia[a] * p.angular_velocity[a].squaredNorm();
+    escaped_energy_ += p.kinetic_energy(a);
     p.velocity[a].setZero();
     p.angular_velocity[a].setZero();
     ++escaped_;
