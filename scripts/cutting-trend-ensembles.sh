@@ -13,6 +13,9 @@
 #   spacing     the disc case (cases/disc_granite/disc.yaml) at SPACINGS (mm; default 40 60 80)
 #   disc_resolution  the disc case at its 60 mm spacing and DISC_RADII (mm; default 2.5 2; the
 #               case's own radius, 2.5 mm, is the spacing study's point)
+# DISC_EXTRA (overrides for every disc cut): the disc case's tool is 2 x k_n since stop 39;
+#   the stop-17/18 tables in docs/cutting.md were cut at 1 x, so
+#   DISC_EXTRA="--set tool.stiffness_ratio=1" reproduces them.
 # The point the three pick studies share (8 mm, 50 deg, 2 mm) is cut once, in OUT/base.
 # usage: [STUDIES="depth attack resolution depth_radii spacing disc_resolution"] [SEEDS=4] [DISC_SEEDS=3]
 #        cutting-trend-ensembles.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [JOBS]
@@ -51,7 +54,7 @@ disc_folder() {
 }
 run_disc() {  # spacing [radius]
   [[ ${COLLECT_ONLY:-0} == 1 ]] && return 0
-  local extra="--set motion.spacing=$1mm"
+  local extra="--set motion.spacing=$1mm ${DISC_EXTRA:-}"
   [[ ${2:-2.5} != 2.5 ]] && extra+=" --set rock.radius=$2mm"
   CASE=cases/disc_granite/disc.yaml EXTRA="$extra" VARIANTS=default \
     bash "$ensemble" "$rockdem" "$(disc_folder "$@")" "$disc_seeds" "$jobs" > /dev/null
