@@ -42,6 +42,23 @@ std::string cut_error(const std::string& yaml, const std::string& key, const std
   return "no error";
 }
 
+// Options for two-sphere energy checks: the case's bond law, no damping, so that every joule
+// the budget books can be traced.
+kernel::SimulationOptions undamped_pair_options() {
+  kernel::SimulationOptions o;
+  o.bond = {1e6, 4e5, 50, 40, 0};
+  o.local_damping = 0.0;
+  return o;
+}
+
+// Two 1 mm spheres of density 2500 kg/m^3, the first at the origin, the second at `second`.
+kernel::Particles sphere_pair(const Vec3& second) {
+  kernel::Particles p;
+  p.add(Vec3(0, 0, 0), 1e-3, 2500);
+  p.add(second, 1e-3, 2500);
+  return p;
+}
+
 }  // namespace
 
 TEST(Analytical, EvansGoktanAndCsmMatchHandComputedValues) {
@@ -430,13 +447,9 @@ TEST(RemoveFromPlay, RemovedSpheresTouchNothingAndTheirEnergyIsBooked) {
   // Two overlapping unbonded spheres pushing apart; the second is taken out of play. From then
   // on the first feels nothing (coasts at constant speed: no damping), the second stays put,
   // and the energy it held (kinetic and the contact's) is booked as swept: the balance holds.
-  kernel::Particles p;
-  p.add(Vec3(0, 0, 0), 1e-3, 2500);
-  p.add(Vec3(1.9e-3, 0, 0), 1e-3, 2500);
+  kernel::Particles p = sphere_pair(Vec3(1.9e-3, 0, 0));
   p.velocity[1] = Vec3(0, 0.01, 0);
-  kernel::SimulationOptions o;
-  o.bond = {1e6, 4e5, 50, 40, 0};
-  o.local_damping = 0.0;
+  kernel::SimulationOptions o = undamped_pair_options();
   o.time_step_safety = 0.01;  // the pair is still pressed together after a few steps
   kernel::Simulation s(std::move(p), o);
   s.run(5);
@@ -463,15 +476,10 @@ TEST(RemoveFromPlay, RemovedSpheresTouchNothingAndTheirEnergyIsBooked) {
 TEST(EnergyBudget, ASpherePutToSleepBooksItsKineticEnergyAsAsleep) {
   // A lone sphere translating and spinning (no contacts, no damping) is put to sleep: all its
   // kinetic energy moves to `asleep`, nothing to the other two frozen items.
-  kernel::Particles p;
-  p.add(Vec3(0, 0, 0), 1e-3, 2500);
-  p.add(Vec3(0.01, 0, 0), 1e-3, 2500);
+  kernel::Particles p = sphere_pair(Vec3(0.01, 0, 0));
   p.velocity[0] = Vec3(0.3, -0.1, 0.2);
   p.angular_velocity[0] = Vec3(0, 50, 0);
-  kernel::SimulationOptions o;
-  o.bond = {1e6, 4e5, 50, 40, 0};
-  o.local_damping = 0.0;
-  kernel::Simulation s(std::move(p), o);
+  kernel::Simulation s(std::move(p), undamped_pair_options());
   s.run(10);
   const double kinetic = s.energy().kinetic;
   ASSERT_GT(kinetic, 0.0);
@@ -486,13 +494,9 @@ TEST(EnergyBudget, ASpherePutToSleepBooksItsKineticEnergyAsAsleep) {
 TEST(EnergyBudget, ASphereLeavingTheDomainIsFrozenAndBookedAsEscaped) {
   // With freeze_escaped a sphere coasting out of the domain stops where it crossed, counts as
   // escaped, and its kinetic energy is booked as `escaped`: the balance still closes.
-  kernel::Particles p;
-  p.add(Vec3(0, 0, 0), 1e-3, 2500);
-  p.add(Vec3(8e-3, 0, 0), 1e-3, 2500);
+  kernel::Particles p = sphere_pair(Vec3(8e-3, 0, 0));
   p.velocity[1] = Vec3(2.0, 0, 0);
-  kernel::SimulationOptions o;
-  o.bond = {1e6, 4e5, 50, 40, 0};
-  o.local_damping = 0.0;
+  kernel::SimulationOptions o = undamped_pair_options();
   o.domain = Eigen::AlignedBox3d(Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01));
   o.freeze_escaped = true;
   o.max_escaped_fraction = 0.5;  // one sphere of two may leave
