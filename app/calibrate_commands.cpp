@@ -76,6 +76,17 @@ void print_change(const AchievedChange& c) {
                 100 * c.sigma_1.std_error, c.sigma_1.pairs);
 }
 
+// --seeds N and --first-seed S pick consecutive packings; neither keeps the file's own list.
+std::vector<std::uint64_t> verification_seeds(const ParamsFile& params, const CommandLine& cl) {
+  if (cl.seeds <= 0 && cl.first_seed < 0) return params.verify_seeds;
+  const std::size_t count =
+      cl.seeds > 0 ? static_cast<std::size_t>(cl.seeds) : params.verify_seeds.size();
+  const auto first = static_cast<std::uint64_t>(cl.first_seed >= 0 ? cl.first_seed : 1001);
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t k = 0; k < count; ++k) seeds.push_back(first + k);
+  return seeds;
+}
+
 }  // namespace
 
 int run_calibrate(const CommandLine& cl) {
@@ -130,11 +141,7 @@ int run_verify(const CommandLine& cl) {
   const ParamsFile params = read_params(io::ConfigNode::load_file(cl.config));
   CalibrationSetup setup = params.setup;
   if (cl.rate > 0.0) setup.dimensionless_rate = cl.rate;
-  std::vector<std::uint64_t> seeds = params.verify_seeds;
-  if (cl.seeds > 0) {
-    seeds.clear();
-    for (int k = 0; k < cl.seeds; ++k) seeds.push_back(1001 + static_cast<std::uint64_t>(k));
-  }
+  const std::vector<std::uint64_t> seeds = verification_seeds(params, cl);
   const std::string shared =
       shared_packing(params.fit_seeds, seeds, params.setup.discs_per_packing);
   if (!shared.empty())

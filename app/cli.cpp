@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "calibrate/lab_config.hpp"
 #include "calibrate/target.hpp"
 #include "io/errors.hpp"
 
@@ -97,14 +98,16 @@ std::string usage(const std::string& command) {
            "  --threads N        packings simulated at once (results are identical for any N)\n"
            "  -h, --help         this help\n";
   if (command == "verify")
-    return "usage: rockdem verify PARAMS.yaml [--seeds N] [--rate R] [-o REPORT.yaml]\n"
-           "                     [--threads N]\n"
+    return "usage: rockdem verify PARAMS.yaml [--seeds N] [--first-seed S] [--rate R]\n"
+           "                     [-o REPORT.yaml] [--threads N]\n"
            "Reruns the full UCS and Brazilian tests of a parameter file on N fresh packings\n"
            "(seeds 1001.., never used in fitting) and compares the means with the targets.\n"
            "Where it reruns packings the file verified, it also gives the change against the\n"
            "file's own values, paired packing by packing (change_against_file).\n"
            "Exit codes: 0 within tolerance, 3 outside it, 2 bad input, 1 otherwise.\n"
            "  --seeds N          packings (default: the file's verification seeds)\n"
+           "  --first-seed S     the packings are S, S+1, .. (default 1001); with a later S,\n"
+           "                     packings no earlier check has seen (none may be a fitting one)\n"
            "  --rate R           dimensionless loading rate of the tests, in [1e-4, 0.05]\n"
            "                     (default: the file's); half the file's rate checks that its\n"
            "                     strengths are quasi-static\n"
@@ -175,6 +178,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--seeds" && c.command == "verify") {
       c.seeds = static_cast<int>(parse_long("--seeds", value("--seeds"), 1, 1000));
+    } else if (a == "--first-seed" && c.command == "verify") {
+      c.first_seed =
+          parse_long("--first-seed", value("--first-seed"), 0, calibrate::kMaxPackingSeed);
     } else if (a == "--rate" && c.command == "verify") {
       c.rate = parse_double("--rate", value("--rate"), calibrate::kMinDimensionlessRate,
                             calibrate::kMaxDimensionlessRate);

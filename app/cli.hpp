@@ -15,6 +15,8 @@ struct CommandLine {
   std::optional<long> seed;                               ///< --seed N
   int threads = 0;                                        ///< --threads N (0: OpenMP default)
   int seeds = 0;                                          ///< --seeds N (verify; 0: the file's)
+  /// verify --first-seed S: the packings are S .. S+N-1 (-1: 1001 with --seeds, else the file's).
+  long first_seed = -1;
   double rate = 0;              ///< verify --rate R: dimensionless loading rate [-] (0: the file's)
   std::string bench_sizes;      ///< bench --sizes N,N,... (particle counts)
   std::string bench_threads;    ///< bench --threads N,N,...

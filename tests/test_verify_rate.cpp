@@ -197,3 +197,37 @@ TEST(VerifyRate, PairsTheTriaxialSigmaOneOfAFileWithATriaxialTarget) {
   EXPECT_NEAR(change["sigma_1"]["mean"].as<double>(),
               0.5 * (after[0] / before[0] + after[1] / before[1]) - 1.0, 1e-9);
 }
+
+TEST(VerifySeeds, FirstSeedShiftsThePackingsAndKeepsTheFilesCount) {
+  const auto dir = ts::scratch("verify-first-seed");
+  const YAML::Node first = verify(dir, "plain", small_params(""), "");
+  const std::string params = small_params(as_achieved(first));
+  // Packings 1002 and 1003: the file's two, shifted by one; 1002 is the one both ran.
+  const YAML::Node shifted = verify(dir, "shifted", params, " --first-seed 1002");
+  EXPECT_EQ(shifted["seeds"].as<std::vector<std::uint64_t>>(),
+            (std::vector<std::uint64_t>{1002, 1003}));
+  ASSERT_TRUE(shifted["change_against_file"]);
+  EXPECT_EQ(shifted["change_against_file"]["pairs"].as<int>(), 1);
+  for (const char* key : {"E", "nu", "sigma_c", "sigma_t"})
+    EXPECT_NEAR(shifted["change_against_file"][key]["mean"].as<double>(), 0.0, 1e-9) << key;
+  const auto before = first["achieved"]["E"]["values"].as<std::vector<double>>();
+  const auto after = shifted["achieved"]["E"]["values"].as<std::vector<double>>();
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_NE(after[1], before[1]) << "packing 1003 is not packing 1002";
+}
+
+TEST(VerifySeeds, AFirstSeedReachingTheFittingPackingsExitsTwo) {
+  const auto dir = ts::scratch("verify-first-seed-bad");
+  ts::write_text(dir / "p.yaml", small_params(""));
+  const auto out = (dir / "out" / "r.yaml").string();
+  const auto r = ts::run_rockdem("verify " + (dir / "p.yaml").string() +
+                                 " --first-seed 2 --seeds 3 -o " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("(fitting.seeds); verification needs fresh packings"), std::string::npos)
+      << r.output;
+  const auto negative =
+      ts::run_rockdem("verify " + (dir / "p.yaml").string() + " --first-seed -4 -o " + out);
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("--first-seed '-4'"), std::string::npos) << negative.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
