@@ -11,8 +11,11 @@
 #   depth_radii the depth study again at finer spheres: DEPTHS at each radius of DEPTH_RADII
 #               (mm; default 1.6 1.25); reuses the resolution studies' cuts (same folders)
 #   spacing     the disc case (cases/disc_granite/disc.yaml) at SPACINGS (mm; default 40 60 80)
+#               and sphere radius SPACING_RADIUS (mm; default 2.5, stop 17's table; stop 40
+#               added 2, written as cutting_spacing150_r2.csv)
 #   disc_resolution  the disc case at its 60 mm spacing and DISC_RADII (mm; default 2.5 2; the
-#               case's own radius, 2.5 mm, is the spacing study's point)
+#               spacing study's radius, 2.5 mm, is its point; the case itself is at 2 mm since
+#               stop 40, and every disc cut here names its radius)
 # DISC_EXTRA (overrides for every disc cut): the disc case's tool is 2 x k_n since stop 39;
 #   the stop-17/18 tables in docs/cutting.md were cut at 1 x, so
 #   DISC_EXTRA="--set tool.stiffness_ratio=1" reproduces them.
@@ -48,14 +51,14 @@ run_pick() {  # depth attack radius
   EXTRA="$extra" WIDTH=150mm VARIANTS=default bash "$ensemble" "$rockdem" "$(pick_folder "$@")" \
     "$seeds" "$jobs" > /dev/null
 }
-# folder for a disc cut at spacing (mm) and radius (mm, the case's 2.5 unless given)
+# folder for a disc cut at spacing (mm) and radius (mm, 2.5 unless given)
 disc_folder() {
   if [[ ${2:-2.5} == 2.5 ]]; then echo "$out/s$1"; else echo "$out/s$1_r$2"; fi
 }
 run_disc() {  # spacing [radius]
   [[ ${COLLECT_ONLY:-0} == 1 ]] && return 0
-  local extra="--set motion.spacing=$1mm ${DISC_EXTRA:-}"
-  [[ ${2:-2.5} != 2.5 ]] && extra+=" --set rock.radius=$2mm"
+  # The radius is always named: the case's own is 2 mm since stop 40, the tables' default 2.5.
+  local extra="--set motion.spacing=$1mm --set rock.radius=${2:-2.5}mm ${DISC_EXTRA:-}"
   CASE=cases/disc_granite/disc.yaml EXTRA="$extra" VARIANTS=default \
     bash "$ensemble" "$rockdem" "$(disc_folder "$@")" "$disc_seeds" "$jobs" > /dev/null
 }
@@ -196,18 +199,20 @@ wants depth_radii && {
     'depth of cut (mm)' "[3:11] [0:] $curves '$out/depth_r${first}_summary.csv' every ::1 using 1:(\$7/1e3) with lines title 'Evans'"
 }
 wants spacing && {
-  csv="$out/cutting_spacing150.csv"
+  radius=${SPACING_RADIUS:-2.5}
+  tag=$([[ $radius == 2.5 ]] || echo "_r$radius")
+  csv="$out/cutting_spacing150$tag.csv"
   echo "spacing,seed,rolling_N,normal_N,side_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,spheres,wall_s" > "$csv"
   for s in ${SPACINGS:-40 60 80}; do
-    run_disc "$s"
-    disc_rows "$s" "$out/s$s" >> "$csv"
+    run_disc "$s" "$radius"
+    disc_rows "$s" "$(disc_folder "$s" "$radius")" >> "$csv"
   done
-  summary="$out/spacing_summary.csv"
+  summary="$out/spacing${tag}_summary.csv"
   echo "spacing,n,rolling_N,rolling_se_N,normal_N,normal_se_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,wall_s" > "$summary"
   summarize "$csv" 6 7 8 9 11 >> "$summary"
   echo "== spacing (second pass; first pass in intact rock)"; column -s, -t "$summary"
-  plot "$out/cutting_spacing150.png" \
-    'Disc cutter, granite, 6 mm: mean forces of the second pass against spacing (mean +- s.e.)' \
+  plot "$out/cutting_spacing150$tag.png" \
+    "Disc cutter, granite, 6 mm, r = $radius mm: mean forces of the second pass against spacing (mean +- s.e.)" \
     'spacing (mm)' "[35:85] [0:] '$summary' every ::1 using 1:(\$5/1e3):(\$6/1e3) with yerrorlines title 'DEM normal, second pass', \
       '' every ::1 using 1:(\$8/1e3) with points pt 7 title 'DEM normal, first pass (mean)', \
       '' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM rolling, second pass', \

@@ -56,11 +56,12 @@ wants resolution && for r in ${RADII:-2.5 2.0 1.6}; do
     row resolution 0.008 50 0 "$f" "$(awk "BEGIN {print $r / 1000}")" "$seed"
   done
 done
-# The disc case's tool is 2 x k_n since stop 39; docs/cutting.md's single-cut spacing table was
-# cut at 1 x (add --set tool.stiffness_ratio=1 below to reproduce it).
+# The disc case's tool is 2 x k_n since stop 39 and its spheres 2 mm since stop 40;
+# docs/cutting.md's single-cut spacing table was cut at 2.5 mm and 1 x (add
+# --set tool.stiffness_ratio=1 below to reproduce it).
 disc="$root/cases/disc_granite/disc.yaml"
 wants spacing && for s in ${SPACINGS:-40 60 80}; do
-  cut "$out/spacing_${s}mm.yaml" "$disc" --set motion.spacing=${s}mm \
+  cut "$out/spacing_${s}mm.yaml" "$disc" --set motion.spacing=${s}mm --set rock.radius=2.5mm \
     --set block.width=150mm --set output.snapshots=0 --threads "$threads"
   row spacing 0.006 0 "$(awk "BEGIN {print $s / 1000}")" "$out/spacing_${s}mm.yaml"
 done

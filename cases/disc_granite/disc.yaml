@@ -8,7 +8,7 @@
 # not depend on it while inertia stays small, rho v^2 = 0.01 MPa << sigma_t). See README.md.
 rock:
   params: ../../data/params/granite.yaml
-  radius: 2.5 mm
+  radius: 2 mm          # resolved to about 10 %: 2.5 mm gives 1.6x the thrust, 1.6 mm 0.89x (docs/cutting.md, "Stop 40")
 block: {length: 120 mm, width: 150 mm, height: 30 mm, seed: 1, fixed_layer: 2}
 tool:
   type: disc
@@ -19,7 +19,7 @@ tool:
   hub_width: 60 mm
   segments: 360
   friction: 0.1         # steel ring on granite: low (lubricated by fines)
-  stiffness_ratio: 2    # x the rock's k_n: a rigid facet in Yade's convention; the thrust is 11 % low at 1x and no higher at 3x or 10x (docs/cutting.md, "Stop 39")
+  stiffness_ratio: 2    # x the rock's k_n: a rigid facet in Yade's convention; at 2 mm 1x gives the same forces (-3 +- 5 %), at 2.5 mm 11 % less thrust (docs/cutting.md, "Stops 39-40")
 motion:
   type: rolling
   rolling: tied         # rotation tied to travel (rolling without slip); 'free' integrates it
