@@ -1,5 +1,6 @@
 // `rockdem verify --rate`: a parameter file's tests rerun at another loading rate, and the
-// change against the file's own verification paired packing by packing.
+// change against the file's own verification paired packing by packing; `--first-seed`, the
+// run of packings a verification uses.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
