@@ -36,7 +36,8 @@ std::string usage(const std::string& command) {
   const std::string common =
       "  -o RESULT.yaml     result file (default results/<config>_<test>.yaml); curves, plots and\n"
       "                     particle snapshots are written next to it\n"
-      "  --set key=value    override a config key, e.g. --set loading.strain_rate=0.25\n"
+      "  --set key=value    override a config key, e.g. --set loading.strain_rate=0.25;\n"
+      "                     a key set twice takes the last value\n"
       "  --seed N           packing seed (same as --set specimen.seed=N)\n"
       "  --threads N        OpenMP threads (results are identical for any N)\n"
       "  -h, --help         this help\n";

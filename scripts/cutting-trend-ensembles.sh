@@ -18,7 +18,9 @@
 #               stop 40, and every disc cut here names its radius)
 # DISC_EXTRA (overrides for every disc cut): the disc case's tool is 2 x k_n since stop 39;
 #   the stop-17/18 tables in docs/cutting.md were cut at 1 x, so
-#   DISC_EXTRA="--set tool.stiffness_ratio=1" reproduces them.
+#   DISC_EXTRA="--set tool.stiffness_ratio=1" reproduces them. Set the radius through
+#   DISC_RADII or SPACING_RADIUS, not DISC_EXTRA: a rock.radius there would win (a key set
+#   twice takes the last value) while the folders and tables still named the other radius.
 # The point the three pick studies share (8 mm, 50 deg, 2 mm) is cut once, in OUT/base.
 # usage: [STUDIES="depth attack resolution depth_radii spacing disc_resolution"] [SEEDS=4] [DISC_SEEDS=3]
 #        cutting-trend-ensembles.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [JOBS]

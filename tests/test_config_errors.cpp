@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "io/config_node.hpp"
 #include "test_helpers.hpp"
 
 using namespace rockdem;
@@ -64,5 +65,25 @@ TEST(ConfigErrors, SetOverridesAreValidatedToo) {
                       (dir / "o" / "r.yaml").string());
   EXPECT_EQ(malformed.exit_code, 2) << malformed.output;
   EXPECT_NE(malformed.output.find("malformed value"), std::string::npos) << malformed.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
+TEST(ConfigErrors, ARepeatedSetKeyTakesTheLastValue) {
+  // Scripts append their own overrides to a user's (scripts/cutting-trend-ensembles.sh puts
+  // DISC_EXTRA after its rock.radius), so the order of repeated keys must decide, not fail.
+  auto root = io::ConfigNode::load_text("rock: {radius: 2 mm}\n", "case.yaml");
+  root.set("rock.radius", "2.5 mm");
+  root.set("rock.radius", "1.6 mm");
+  const auto rock = root.section("rock");
+  EXPECT_DOUBLE_EQ(rock.quantity("radius", io::dim::kLength, io::Range::positive()), 1.6e-3);
+  EXPECT_TRUE(rock.overridden("radius"));
+  const auto dir = ts::scratch("config-set-twice");
+  ts::write_text(dir / "c.yaml", kGood);
+  const auto last_bad = ts::run_rockdem("ucs " + (dir / "c.yaml").string() +
+                                        " --set material.k_n=5.4e6 --set material.k_n=-1 -o " +
+                                        (dir / "o" / "r.yaml").string());
+  EXPECT_EQ(last_bad.exit_code, 2) << last_bad.output;
+  EXPECT_NE(last_bad.output.find("'material.k_n' (from --set)"), std::string::npos)
+      << last_bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }
