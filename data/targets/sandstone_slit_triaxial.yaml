@@ -2,9 +2,12 @@
 # property: the peak axial stress at sigma_3 = 5 MPa from Hoek-Brown with m = 17, the typical
 # intact sandstone value (Marinos & Hoek 2000: 17 +- 4). The seed paper has no triaxial data,
 # so this is a stated choice, not a measurement of the Sandvik rock. Everything else is the
-# slit target's, so its journal (data/params/sandstone_slit.yaml.journal) supplies every probe
-# and verification run; only the sixteen confined prisms are new (docs/calibration.md,
-# "Triaxial target").
+# slit target's as it was at stop 32, at the default rate 8e-3 (the slit target runs at 4e-3
+# since stop 36): with a copy of that calibration's journal only the sixteen confined prisms
+# were new, and data/benchmark/sandstone_slit_triaxial_params.yaml is its result. Journals are
+# not shipped (data/params/*.journal is ignored), so on a fresh clone this target runs the
+# whole slit calibration at 8e-3 first (about 50 minutes on 2 cores) and then the prisms
+# (docs/calibration.md, "Triaxial target").
 rock: sandstone-sandvik-slit
 target: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}
 triaxial: {sigma_3: 5 MPa, hoek_brown_m: 17}
