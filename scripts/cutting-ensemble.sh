@@ -6,9 +6,9 @@
 # usage: scripts/cutting-ensemble.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [SEEDS] [JOBS]
 #   variants (VARIANTS, space-separated names): default (sleeping on, sides held),
 #   nosleep (sleep.enabled=false), free (sides free, no sleeping), free_sleep (sides free),
-#   nosleep_bottom (no sleeping, held bottom layer BOTTOM_LAYER thick, e.g. 28mm: the same
-#   packing with its held bottom higher), bottom (the same with sleeping on), absorbing (no sleeping, viscoelastic boundary layers:
-#   block.boundary=absorbing), absorbing_sleep (sleeping on, absorbing layers), tool_kR
+#   bottom (held bottom layer BOTTOM_LAYER thick, e.g. 28mm: the same packing with its held
+#   bottom higher), nosleep_bottom (the same without sleeping), absorbing (no sleeping,
+#   viscoelastic boundary layers: block.boundary=absorbing), absorbing_sleep (sleeping on, absorbing layers), tool_kR
 #   (sleeping on, the tool R times the rock's k_n: tool.stiffness_ratio=R, e.g. tool_k10).
 #   WIDTH (metres or a unit without a space, e.g. 110mm) overrides the block width of every variant (70 mm in the case).
 #   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
@@ -41,8 +41,8 @@ overrides() {
     absorbing) echo "--set sleep.enabled=false --set block.boundary=absorbing" ;;
     absorbing_sleep) echo "--set block.boundary=absorbing" ;;
     tool_k*) echo "--set tool.stiffness_ratio=${1#tool_k}" ;;
-    nosleep_bottom) echo "--set sleep.enabled=false --set block.bottom_layer=${BOTTOM_LAYER:?nosleep_bottom needs BOTTOM_LAYER}" ;;
-    bottom) echo "--set block.bottom_layer=${BOTTOM_LAYER:?bottom needs BOTTOM_LAYER}" ;;
+    bottom) echo "--set block.bottom_layer=${BOTTOM_LAYER:?the bottom variants need BOTTOM_LAYER}" ;;
+    nosleep_bottom) echo "--set sleep.enabled=false $(overrides bottom)" ;;
     *) echo "unknown variant $1" >&2; exit 2 ;;
   esac
 }
