@@ -107,6 +107,7 @@ add_library(rockdem_calibrate STATIC
   calibrate/calibration.cpp
   calibrate/paired_change.cpp
   calibrate/verification_noise.cpp
+  calibrate/elastic_packings.cpp
   calibrate/params_file.cpp
   calibrate/calibration_report.cpp)
 target_include_directories(rockdem_calibrate PUBLIC ${CMAKE_SOURCE_DIR}
@@ -176,6 +177,7 @@ add_executable(rockdem_tests
   tests/test_shipped_params.cpp
   tests/test_verify_rate.cpp
   tests/test_verification_noise.cpp
+  tests/test_elastic_packings.cpp
   tests/test_energy.cpp
   tests/test_skips.cpp
   tests/test_bench.cpp

@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "calibrate/calibration.hpp"
 #include "calibrate/calibration_report.hpp"
+#include "calibrate/elastic_packings.hpp"
 #include "calibrate/params_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_node.hpp"
@@ -64,16 +66,37 @@ void print_table(const CalibrationTarget& g, const Achieved& a) {
 
 // The rerun against the file's own verification, packing by packing (± a standard error).
 void print_change(const AchievedChange& c) {
-  if (c.E.pairs == 0) return;
+  if (c.sigma_c.pairs == 0) return;
   std::printf(
       "against the file's values on the %d packings both ran (paired): E %+.2f +- %.2f %%, "
       "nu %+.4f +- %.4f, sigma_c %+.2f +- %.2f %%, sigma_t %+.2f +- %.2f %%\n",
-      c.E.pairs, 100 * c.E.mean, 100 * c.E.std_error, c.nu.mean, c.nu.std_error,
+      c.sigma_c.pairs, 100 * c.E.mean, 100 * c.E.std_error, c.nu.mean, c.nu.std_error,
       100 * c.sigma_c.mean, 100 * c.sigma_c.std_error, 100 * c.sigma_t.mean,
       100 * c.sigma_t.std_error);
+  if (c.E.pairs != c.sigma_c.pairs)
+    std::printf("  (E and nu over the %d elastic packings both measured)\n", c.E.pairs);
   if (c.sigma_1.pairs > 0)
     std::printf("  and sigma_1 (triaxial) %+.2f +- %.2f %% on %d packings\n", 100 * c.sigma_1.mean,
                 100 * c.sigma_1.std_error, c.sigma_1.pairs);
+}
+
+// E and ν on the file's elastic_packings a side (at least the rerun's full packings): the rerun's
+// seeds, then further ones that no fitting test used. Empty where the file uses the full runs
+// alone.
+std::vector<std::uint64_t> rerun_elastic_seeds(const ParamsFile& params,
+                                               const std::vector<std::uint64_t>& seeds,
+                                               const std::string& file) {
+  const int count = params.setup.elastic_packings;
+  if (count <= static_cast<int>(seeds.size())) return {};
+  std::vector<std::uint64_t> fitting = params.fit_elastic_seeds;
+  if (fitting.empty())
+    fitting = elastic_seeds_for(params.setup, params.fit_seeds, params.verify_seeds).fitting;
+  for (std::uint64_t s : seeds)
+    if (std::find(fitting.begin(), fitting.end(), s) != fitting.end())
+      throw io::InputError(file + ": packing " + std::to_string(s) +
+                           " measured the fit's E and nu (fitting.achieved.elastic_packings); "
+                           "verification needs fresh packings");
+  return elastic_seeds(seeds, count, fitting);
 }
 
 // --seeds N and --first-seed S pick consecutive packings; neither keeps the file's own list.
@@ -151,6 +174,9 @@ int run_verify(const CommandLine& cl) {
   if (!shared.empty())
     throw io::InputError(cl.config + ": " + shared + " (fitting.seeds); verification needs " +
                          "fresh packings");
+  const std::vector<std::uint64_t> elastic = rerun_elastic_seeds(params, seeds, cl.config);
+  if (!elastic.empty() && !(setup.elastic_strain > 0.0))
+    setup.elastic_strain = elastic_strain_for(params.target);
   const std::string output = cl.output.empty()
                                  ? "results/" + fs::path(cl.config).stem().string() + "_verify.yaml"
                                  : cl.output;
@@ -164,19 +190,22 @@ int run_verify(const CommandLine& cl) {
       [tty](const std::string& line) {
         if (tty) std::fprintf(stderr, "%s\n", line.c_str());
       },
-      runs);
+      runs, elastic);
   const bool within = within_tolerance(params.target, a);
   const AchievedChange change =
       params.verified.E.n > 0 ? achieved_change(params.verify_seeds, params.verified, seeds, a)
                               : AchievedChange{};
+  const bool shares_packings = change.E.pairs > 0 || change.sigma_c.pairs > 0;
   // The file's fitting packings: their count sets the fit's share of the error; the scatter
   // pools the rerun's and the file's own verification values (same micro-parameters) where the
   // rerun ran other packings than those.
   Achieved fitted;
   for (Statistic* s : {&fitted.E, &fitted.nu, &fitted.sigma_c, &fitted.sigma_t})
     s->n = static_cast<int>(params.fit_seeds.size());
+  if (!params.fit_elastic_seeds.empty())
+    fitted.E.n = fitted.nu.n = static_cast<int>(params.fit_elastic_seeds.size());
   const AchievedNoise noise =
-      achieved_noise(params.target, fitted, a, change.E.pairs == 0 ? &params.verified : nullptr);
+      achieved_noise(params.target, fitted, a, shares_packings ? nullptr : &params.verified);
   io::write_file_atomically(output, verify_report_yaml(params, a, seeds, within,
                                                        setup.dimensionless_rate, change, noise));
   std::printf("%s: %s on %zu fresh packings at dimensionless rate %g (the file's: %g)\n",

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "calibrate/balanced_runs.hpp"
+#include "calibrate/elastic_packings.hpp"
 #include "calibrate/hoek_brown.hpp"
 #include "calibrate/probe.hpp"
 
@@ -268,6 +269,7 @@ class Driver {
     const int steps = std::max(1, static_cast<int>(std::ceil((lq_max - lq_min) / 0.01)));
     for (int k = 0; k <= steps; ++k) visit(std::exp(lq_min + (lq_max - lq_min) * k / steps));
   }
+  void carry_fit_to_elastic_packings();
   void finish_verification();
   bool describe_triaxial_miss();
 
@@ -282,6 +284,11 @@ class Driver {
   };
   std::vector<FullRun> full_runs_;       // strength probes' runs, for the corrections
   std::vector<ProbeResult> final_runs_;  // strength probes at o_.point
+  MicroParameters final_probe_micro_;    // what final_runs_ ran with
+  // The fitting side's E r/k_n and nu on the elastic packings (empty: the full runs' alone).
+  Statistic fit_elastic_modulus_, fit_elastic_poisson_;
+  std::vector<std::uint64_t> fit_elastic_seeds_;
+  ElasticCarry fit_carry_;
   double final_k_n_ = 0, final_rho_ = 0;
   double final_scale_c_ = 1, final_scale_t_ = 1;  // stretch corrections of the final probe
 
@@ -483,6 +490,7 @@ bool Driver::strength_phase() {
       final_k_n_ = k_n;
       final_rho_ = rho;
       final_runs_ = runs;
+      final_probe_micro_ = m;
       final_scale_c_ = d.compressive / mean_of(runs).compressive;
       final_scale_t_ = d.tensile / mean_of(runs).tensile;
     }
@@ -501,7 +509,7 @@ Achieved achieved_from(const std::vector<ProbeResult>& runs, const MicroParamete
     c.push_back(p.response.compressive * m.R_n / (r * r));
     t.push_back(p.response.tensile * m.R_n / (r * r));
   }
-  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t), {}};
+  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t), {}, {}};
 }
 
 void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, double rho) {
@@ -587,14 +595,61 @@ void Driver::describe_strength_ratio_family() {
   say("undetermined: " + o_.undetermined);
 }
 
+// The fit's E and nu come from the full runs on the fitting packings, whose E scatters about
+// 2 % a packing: carried to the elastic packings (elastic-only tests with the final probe's
+// micro-parameters), their mean sets k_n, and the strengths follow it to the new breaking
+// stretch as in the rounds.
+void Driver::carry_fit_to_elastic_packings() {
+  const auto seeds = elastic_seeds_for(opt_.setup, opt_.fit_seeds, opt_.verify_seeds).fitting;
+  if (seeds.size() <= opt_.fit_seeds.size() || final_runs_.empty()) return;
+  const auto elastic = run_elastic_probes(opt_.setup, final_probe_micro_, seeds, journal_);
+  std::vector<double> full_E, full_nu, elastic_E, elastic_nu;
+  for (const auto& r : final_runs_) {
+    full_E.push_back(r.response.modulus);
+    full_nu.push_back(r.response.poisson);
+  }
+  for (const auto& r : elastic) {
+    elastic_E.push_back(r.response.modulus);
+    elastic_nu.push_back(r.response.poisson);
+    o_.laboratory_tests += 1;
+    o_.simulated_tests += r.dem_runs;
+    o_.journaled += r.from_journal ? 1 : 0;
+    o_.dem_seconds += r.seconds;
+    o_.elastic_runs += 1;
+  }
+  fit_carry_ = carry_to_elastic_packings(full_E, full_nu, elastic_E, elastic_nu,
+                                         &fit_elastic_modulus_, &fit_elastic_poisson_);
+  fit_elastic_seeds_ = seeds;
+  const DimensionlessMacro full = mean_of(final_runs_);
+  DimensionlessMacro measured = full;
+  measured.modulus = fit_elastic_modulus_.mean;
+  measured.poisson = fit_elastic_poisson_.mean;
+  const MicroParameters& m = final_probe_micro_;
+  const double r = opt_.setup.radius;
+  o_.fit_response = corrected_response(measured, m.R_n / (m.k_n * r), &final_k_n_, &final_rho_);
+  final_scale_c_ = o_.fit_response.compressive / full.compressive;
+  final_scale_t_ = o_.fit_response.tensile / full.tensile;
+  say(
+      format("fitting E and nu on %zu packings (elastic-only beyond the %zu full): E r/k_n %.4f "
+             "against %.4f on the full runs, nu %.4f against %.4f",
+             seeds.size(), final_runs_.size(), measured.modulus, full.modulus, measured.poisson,
+             full.poisson));
+}
+
 void Driver::finish_verification() {
   int runs = 0;
   double seconds = 0.0;
   const std::size_t reused_before = journal_.reused();
+  const auto elastic = elastic_seeds_for(opt_.setup, opt_.fit_seeds, opt_.verify_seeds);
   o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
-                       opt_.progress, opt_.output_dir);
+                       opt_.progress, opt_.output_dir, elastic.verification);
   o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
   o_.laboratory_tests += opt_.setup.tests_per_verification() * o_.verify_runs;
+  if (!o_.verified.elastic.seeds.empty()) {
+    const int extra = static_cast<int>(elastic.verification.size());
+    o_.elastic_runs += extra;
+    o_.laboratory_tests += extra;
+  }
   o_.simulated_tests += runs;
   o_.journaled += static_cast<int>(journal_.reused() - reused_before);
   o_.dem_seconds += seconds;
@@ -642,6 +697,7 @@ bool Driver::describe_triaxial_miss() {
 CalibrationOutcome Driver::run() {
   elastic_phase();
   const bool accepted = strength_phase();
+  carry_fit_to_elastic_packings();
   const double r = opt_.setup.radius;
   const DimensionlessMacro& d = o_.fit_response;
   const double k_n = final_k_n_, rho = final_rho_;
@@ -653,6 +709,15 @@ CalibrationOutcome Driver::run() {
     run.response.tensile *= final_scale_t_;
   }
   o_.fitted = achieved_from(corrected, o_.micro, r);
+  if (!fit_elastic_seeds_.empty()) {
+    std::vector<double> E;
+    for (double v : fit_elastic_modulus_.values) E.push_back(v * o_.micro.k_n / r);
+    o_.fitted.E = statistic_of(E);
+    o_.fitted.nu = fit_elastic_poisson_;
+    o_.fitted.elastic.seeds = fit_elastic_seeds_;
+    o_.fitted.elastic.modulus_factor = fit_carry_.modulus_factor;
+    o_.fitted.elastic.poisson_offset = fit_carry_.poisson_offset;
+  }
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
   const bool triaxial_missed = describe_triaxial_miss();
@@ -704,7 +769,7 @@ const char* status_name(CalibrationStatus s) {
 Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
                 const std::vector<std::uint64_t>& seeds, Journal& journal, int* runs,
                 double* seconds, const std::function<void(const std::string&)>& progress,
-                const std::string& output_dir) {
+                const std::string& output_dir, const std::vector<std::uint64_t>& elastic_seeds) {
   std::vector<VerificationResult> results(seeds.size());
   run_balanced(seeds.size(), [&](std::size_t i) {
     const std::string stem =
@@ -732,8 +797,42 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
     if (runs) *runs += r.tests_run;
     if (seconds) *seconds += r.seconds;
   }
-  return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t),
-          statistic_of(confined)};
+  Achieved a{statistic_of(E), statistic_of(nu),       statistic_of(c),
+             statistic_of(t), statistic_of(confined), {}};
+  if (elastic_seeds.size() > seeds.size()) {
+    const auto elastic = run_elastic_probes(setup, micro, elastic_seeds, journal);
+    std::vector<double> elastic_E, elastic_nu;
+    for (const auto& p : elastic) {
+      elastic_E.push_back(p.response.modulus * micro.k_n / setup.radius);
+      elastic_nu.push_back(p.response.poisson);
+      if (runs) *runs += p.dem_runs;
+      if (seconds) *seconds += p.seconds;
+    }
+    const ElasticCarry carry = carry_to_elastic_packings(E, nu, elastic_E, elastic_nu, &a.E, &a.nu);
+    a.elastic.seeds = elastic_seeds;
+    a.elastic.modulus_factor = carry.modulus_factor;
+    a.elastic.poisson_offset = carry.poisson_offset;
+    if (progress)
+      progress(
+          format("verify   E and nu on %zu packings (elastic-only beyond the %zu full): E "
+                 "%.1f MPa, nu %.4f (full to elastic: E x %.4f, nu %+.4f)",
+                 elastic_seeds.size(), seeds.size(), a.E.mean / 1e6, a.nu.mean,
+                 carry.modulus_factor, carry.poisson_offset));
+  }
+  return a;
+}
+
+ElasticSeeds elastic_seeds_for(const CalibrationSetup& setup,
+                               const std::vector<std::uint64_t>& fit_seeds,
+                               const std::vector<std::uint64_t>& verify_seeds) {
+  ElasticSeeds e;
+  e.fitting = elastic_seeds(fit_seeds, setup.elastic_packings, verify_seeds);
+  e.verification = elastic_seeds(verify_seeds, setup.elastic_packings, e.fitting);
+  return e;
+}
+
+double elastic_strain_for(const CalibrationTarget& target) {
+  return 0.4 * target.sigma_c / target.E;
 }
 
 CalibrationOptions options_for(const CalibrationTarget& t) {
@@ -747,6 +846,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.slit_fraction = t.slit_fraction;
   s.rolling_friction = t.rolling_friction;
   s.discs_per_packing = t.discs_per_packing;
+  s.elastic_packings = t.elastic_packings;
   if (t.dimensionless_rate > 0) s.dimensionless_rate = t.dimensionless_rate;
   s.confining_stress = t.triaxial.sigma_3;
   o.fit_seeds = t.seeds;
@@ -761,7 +861,7 @@ CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationO
   if (target.strength_ratio > 0.0)
     filled.strength_ratio_min = filled.strength_ratio_max = target.strength_ratio;
   if (!(filled.setup.elastic_strain > 0.0))
-    filled.setup.elastic_strain = 0.4 * target.sigma_c / target.E;
+    filled.setup.elastic_strain = elastic_strain_for(target);
   return Driver(target, filled, journal).run();
 }
 

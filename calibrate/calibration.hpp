@@ -52,6 +52,10 @@ struct CalibrationOptions {
 /// with a 50 mm specimen at resolution 14 where it names neither radius nor resolution.
 CalibrationOptions options_for(const CalibrationTarget& target);
 
+/// The platen strain of the elastic-only tests, 40 % of the target's sigma_c / E: the strain
+/// range that the full test's E window (10-50 % of the peak) spans [-].
+double elastic_strain_for(const CalibrationTarget& target);
+
 struct Statistic {
   double mean = 0, std = 0;  ///< sample mean and standard deviation
   int n = 0;
@@ -78,6 +82,13 @@ const char* status_name(CalibrationStatus s);
 struct Achieved {
   Statistic E, nu, sigma_c, sigma_t;  ///< [Pa], [-]
   Statistic sigma_1;  ///< the triaxial tests' peak axial stress [Pa]; n = 0 when none ran
+  /// With elastic packings (CalibrationSetup::elastic_packings): the packings that E's and ν's
+  /// values belong to, the full tests' first, and the carry from the full tests to them
+  /// (calibrate/elastic_packings.hpp); no seeds: E and ν are the full tests' own.
+  struct ElasticPackings {
+    std::vector<std::uint64_t> seeds;
+    double modulus_factor = 1, poisson_offset = 0;  ///< [-]
+  } elastic;
 };
 
 /// Whether the means are within the target's tolerance (relative; nu absolute), the triaxial
@@ -125,10 +136,24 @@ CalibrationOutcome calibrate(const CalibrationTarget& target, const CalibrationO
 
 /// Verification alone: the full UCS and Brazilian tests with `micro` on each seed, and the
 /// triaxial test when the setup has a confining stress; with an output folder, each test's
-/// results and curves are written there as seedN_ucs.yaml etc.
+/// results and curves are written there as seedN_ucs.yaml etc. With more `elastic_seeds` than
+/// seeds (`seeds` first, elastic_packings.hpp), E and ν are carried to elastic-only tests on
+/// all of them.
 Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
                 const std::vector<std::uint64_t>& seeds, Journal& journal, int* runs,
                 double* seconds, const std::function<void(const std::string&)>& progress,
-                const std::string& output_dir = "");
+                const std::string& output_dir = "",
+                const std::vector<std::uint64_t>& elastic_seeds = {});
+
+/// The packings E and ν are measured on, fitting and verification side: the fitting seeds,
+/// then further seeds avoiding the verification ones; the verification seeds, then further
+/// seeds avoiding every fitting one; `setup.elastic_packings` on each side (or the full
+/// seeds alone when that is not more).
+struct ElasticSeeds {
+  std::vector<std::uint64_t> fitting, verification;
+};
+ElasticSeeds elastic_seeds_for(const CalibrationSetup& setup,
+                               const std::vector<std::uint64_t>& fit_seeds,
+                               const std::vector<std::uint64_t>& verify_seeds);
 
 }  // namespace rockdem::calibrate

@@ -11,6 +11,9 @@
 
 namespace rockdem::calibrate {
 
+/// The most packings a side that E and ν may be measured on (CalibrationSetup::elastic_packings).
+inline constexpr int kMaxElasticPackings = 256;
+
 struct CalibrationSetup {
   double radius = 0;          ///< mean particle radius [m]
   double resolution = 14;     ///< particles across the specimen diameter, D / (2 r) [-]
@@ -27,6 +30,12 @@ struct CalibrationSetup {
   /// properties (the slit interfaces: ~12 % a disc against ~4 % for sigma_c) needs it, and a
   /// disc costs a ninth of a UCS test (docs/calibration.md, "Slit interfaces").
   int discs_per_packing = 1;
+  /// Packings E and ν are measured on, fitting and verification side each, in [0, 256] [-]:
+  /// the full runs' packings and, beyond them, elastic-only tests (a fifth of a full run) that
+  /// the full tests' E and ν are carried to (calibrate/elastic_packings.hpp). E scatters about
+  /// 2 % a packing, so a 2 % tolerance needs about ten packings a side; 0, or no more than the
+  /// seeds: the full runs alone.
+  int elastic_packings = 0;
   double local_damping = 0.7;  ///< Cundall local damping [-]
   double time_step_safety = 0.9;
   /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:

@@ -34,7 +34,14 @@ AchievedChange achieved_change(const std::vector<std::uint64_t>& stored_seeds,
   const auto change = [&](const Statistic& a, const Statistic& b, bool relative) {
     return paired_change(stored_seeds, a.values, rerun_seeds, b.values, relative);
   };
-  AchievedChange c{change(stored.E, rerun.E, true), change(stored.nu, rerun.nu, false),
+  // E and ν carried to elastic packings belong to those packings' seeds.
+  const auto& stored_elastic = stored.elastic.seeds.empty() ? stored_seeds : stored.elastic.seeds;
+  const auto& rerun_elastic = rerun.elastic.seeds.empty() ? rerun_seeds : rerun.elastic.seeds;
+  const auto elastic_change = [&](const Statistic& a, const Statistic& b, bool relative) {
+    return paired_change(stored_elastic, a.values, rerun_elastic, b.values, relative);
+  };
+  AchievedChange c{elastic_change(stored.E, rerun.E, true),
+                   elastic_change(stored.nu, rerun.nu, false),
                    change(stored.sigma_c, rerun.sigma_c, true),
                    change(stored.sigma_t, rerun.sigma_t, true), PairedChange{}};
   if (stored.sigma_1.n > 0 && rerun.sigma_1.n > 0)

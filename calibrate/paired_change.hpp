@@ -31,7 +31,8 @@ PairedChange paired_change(const std::vector<std::uint64_t>& stored_seeds,
                            const std::vector<double>& rerun, bool relative);
 
 /// paired_change for E, σc, σt (relative) and ν (absolute) from the statistics' values, and for
-/// the triaxial σ1 (relative) where both hold values for it.
+/// the triaxial σ1 (relative) where both hold values for it. E and ν pair over each side's
+/// `elastic_seeds` where it has them.
 AchievedChange achieved_change(const std::vector<std::uint64_t>& stored_seeds,
                                const Achieved& stored,
                                const std::vector<std::uint64_t>& rerun_seeds,

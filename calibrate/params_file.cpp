@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -36,6 +37,8 @@ void emit_statistic(YAML::Emitter& y, const char* key, const Statistic& s, doubl
   y << YAML::EndSeq << YAML::EndMap;
 }
 
+void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds);
+
 void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
   y << YAML::Key << key << YAML::Value << YAML::BeginMap;
   emit_statistic(y, "E", a.E, 1e6, "MPa");
@@ -43,6 +46,16 @@ void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
   emit_statistic(y, "sigma_c", a.sigma_c, 1e6, "MPa");
   emit_statistic(y, "sigma_t", a.sigma_t, 1e6, "MPa");
   if (a.sigma_1.n > 0) emit_statistic(y, "sigma_1", a.sigma_1, 1e6, "MPa");
+  if (!a.elastic.seeds.empty()) {
+    y << YAML::Key << "elastic_packings" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    emit_seeds(y, "seeds", a.elastic.seeds);
+    y << YAML::Key << "E_factor" << YAML::Value << a.elastic.modulus_factor << YAML::Key
+      << "nu_offset" << YAML::Value << a.elastic.poisson_offset << YAML::EndMap
+      << YAML::Comment(
+             "E and nu above: elastic-only tests on these packings, carried from the full "
+             "tests on the first ones (x E_factor, + nu_offset; docs/calibration.md, \"Elastic "
+             "packings\")");
+  }
   y << YAML::EndMap;
 }
 
@@ -95,10 +108,13 @@ void emit_noise(YAML::Emitter& y, const CalibrationTarget& g, const AchievedNois
 
 // Only where the rerun shares packings with the file's verification.
 void emit_change(YAML::Emitter& y, const AchievedChange& c) {
-  if (c.E.pairs == 0) return;
+  if (c.E.pairs == 0 && c.sigma_c.pairs == 0) return;
   y << YAML::Key << "change_against_file" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "pairs" << YAML::Value << c.E.pairs
+  y << YAML::Key << "pairs" << YAML::Value << c.sigma_c.pairs
     << YAML::Comment("packings rerun that the file verified; changes paired packing by packing");
+  if (c.E.pairs != c.sigma_c.pairs)
+    y << YAML::Key << "elastic_pairs" << YAML::Value << c.E.pairs
+      << YAML::Comment("of E and nu, over the elastic packings both measured");
   for (const auto& [key, d] :
        {std::pair{"E", &c.E}, std::pair{"nu", &c.nu}, std::pair{"sigma_c", &c.sigma_c},
         std::pair{"sigma_t", &c.sigma_t}, std::pair{"sigma_1", &c.sigma_1}}) {
@@ -151,6 +167,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
   if (s.discs_per_packing > 1)
     y << YAML::Key << "discs_per_packing" << YAML::Value << s.discs_per_packing
       << YAML::Comment("Brazilian discs per packing seed; sigma_t is their mean");
+  if (s.elastic_packings > 0)
+    y << YAML::Key << "elastic_packings" << YAML::Value << s.elastic_packings
+      << YAML::Comment("packings a side that E and nu are measured on");
   y << YAML::Key << "ucs" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "shape"
     << YAML::Value << "cylinder" << YAML::Key << "diameter" << YAML::Value
     << with_unit(s.diameter() * 1e3, "mm") << YAML::Key << "height" << YAML::Value
@@ -285,23 +304,37 @@ void read_triaxial(const io::ConfigNode& root, ParamsFile& f) {
 void read_verified(const io::ConfigNode& root, ParamsFile& f) {
   if (!root.has("achieved")) return;
   const io::ConfigNode a = root.section("achieved");
-  a.allow_keys({"E", "nu", "sigma_c", "sigma_t", "sigma_1"});
-  const auto values = [&](const char* key, io::Range range, double scale) {
+  a.allow_keys({"E", "nu", "sigma_c", "sigma_t", "sigma_1", "elastic_packings"});
+  Achieved v;
+  if (a.has("elastic_packings")) {
+    const io::ConfigNode e = a.section("elastic_packings");
+    e.allow_keys({"seeds", "E_factor", "nu_offset"});
+    for (long s : e.integer_list("seeds", 0, kMaxPackingSeed, {}))
+      v.elastic.seeds.push_back(static_cast<std::uint64_t>(s));
+    if (v.elastic.seeds.size() < f.verify_seeds.size() ||
+        !std::equal(f.verify_seeds.begin(), f.verify_seeds.end(), v.elastic.seeds.begin()))
+      e.fail("seeds", "must begin with verification.seeds");
+    v.elastic.modulus_factor = e.number("E_factor", io::Range::positive(), 1.0);
+    v.elastic.poisson_offset = e.number("nu_offset", io::Range::closed(-1.0, 1.0), 0.0);
+  }
+  const auto values = [&](const char* key, io::Range range, double scale, bool carried) {
     const io::ConfigNode s = a.section(key);
     s.allow_keys({"mean", "std", "n", "values"});
-    std::vector<double> v = s.number_list("values", range);
-    if (!v.empty() && v.size() != f.verify_seeds.size())
-      s.fail("values", "has " + std::to_string(v.size()) + " entries, but verification.seeds " +
-                           std::to_string(f.verify_seeds.size()));
-    for (double& x : v) x *= scale;
-    return statistic_of(v);
+    std::vector<double> list = s.number_list("values", range);
+    const auto& seeds = carried ? v.elastic.seeds : f.verify_seeds;
+    if (!list.empty() && list.size() != seeds.size())
+      s.fail("values", "has " + std::to_string(list.size()) + " entries, but " +
+                           (carried ? "achieved.elastic_packings.seeds " : "verification.seeds ") +
+                           std::to_string(seeds.size()));
+    for (double& x : list) x *= scale;
+    return statistic_of(list);
   };
-  Achieved v;
-  v.E = values("E", io::Range::positive(), 1e6);
-  v.nu = values("nu", io::Range::closed(-1.0, 1.0), 1.0);
-  v.sigma_c = values("sigma_c", io::Range::positive(), 1e6);
-  v.sigma_t = values("sigma_t", io::Range::positive(), 1e6);
-  if (a.has("sigma_1")) v.sigma_1 = values("sigma_1", io::Range::positive(), 1e6);
+  const bool elastic = !v.elastic.seeds.empty();
+  v.E = values("E", io::Range::positive(), 1e6, elastic);
+  v.nu = values("nu", io::Range::closed(-1.0, 1.0), 1.0, elastic);
+  v.sigma_c = values("sigma_c", io::Range::positive(), 1e6, false);
+  v.sigma_t = values("sigma_t", io::Range::positive(), 1e6, false);
+  if (a.has("sigma_1")) v.sigma_1 = values("sigma_1", io::Range::positive(), 1e6, false);
   if (v.E.n > 0 && v.nu.n > 0 && v.sigma_c.n > 0 && v.sigma_t.n > 0) f.verified = v;
 }
 
@@ -311,9 +344,11 @@ ParamsFile read_params(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
   ParamsFile f;
-  root.allow_keys({"rock", "status", "material", "specimen", "damping", "loading", "time_step",
-                   "dimensionless", "target", "triaxial", "tolerance", "achieved", "errors",
-                   "noise", "fitting", "verification", "unreachable", "cost", "provenance"});
+  root.allow_keys({"rock",        "status",   "material",   "specimen",
+                   "damping",     "loading",  "time_step",  "dimensionless",
+                   "target",      "triaxial", "tolerance",  "achieved",
+                   "errors",      "noise",    "fitting",    "verification",
+                   "unreachable", "cost",     "provenance", "strength_ratio_fixed"});
   f.rock = root.text("rock", {}, "rock");
   f.status = root.text("status", {"calibrated", "unreachable", "unverified"});
   const io::ConfigNode m = root.section("material");
@@ -330,13 +365,14 @@ ParamsFile read_params(const io::ConfigNode& root) {
   if (!root.has("specimen")) root.fail("specimen", "is missing");
   const io::ConfigNode sp = root.section("specimen");
   sp.allow_keys({"radius", "radius_ratio", "resolution", "bond_gap", "slit_fraction",
-                 "discs_per_packing", "ucs", "brazilian", "triaxial"});
+                 "discs_per_packing", "elastic_packings", "ucs", "brazilian", "triaxial"});
   s.radius = sp.quantity("radius", dim::kLength, Range::positive());
   s.radius_ratio = sp.number("radius_ratio", Range::closed(1.0, 10.0));
   s.resolution = sp.number("resolution", Range::closed(8.0, 200.0));
   s.bond_gap = sp.number("bond_gap", Range::closed(0.0, 1.0));
   s.slit_fraction = sp.number("slit_fraction", slit_fraction_range(), 0.0);
   s.discs_per_packing = static_cast<int>(sp.integer("discs_per_packing", 1, 64, 1));
+  s.elastic_packings = static_cast<int>(sp.integer("elastic_packings", 0, kMaxElasticPackings, 0));
   s.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
   root.section("damping").allow_keys({"local", "viscous"});
@@ -373,6 +409,9 @@ ParamsFile read_params(const io::ConfigNode& root) {
   f.target.tolerance.sigma_c = tol.number("sigma_c", Range::open(0.0, 1.0), 0.03);
   f.target.tolerance.sigma_t = tol.number("sigma_t", Range::open(0.0, 1.0), 0.03);
   f.target.tolerance.sigma_1 = tol.number("sigma_1", Range::open(0.0, 1.0), 0.05);
+  // A target that fixed R_T/R_n: write_params records it, and a rerun keeps to the same file.
+  if (root.has("strength_ratio_fixed"))
+    f.target.strength_ratio = root.number("strength_ratio_fixed", Range::closed(1.0, 8.0));
   read_triaxial(root, f);
   for (long v : root.section("fitting").integer_list("seeds", 0, kMaxPackingSeed, {1, 2, 3}))
     f.fit_seeds.push_back(static_cast<std::uint64_t>(v));
@@ -385,6 +424,10 @@ ParamsFile read_params(const io::ConfigNode& root) {
         !bad.empty())
       root.section(section).fail("seeds", bad);
   read_verified(root, f);
+  const io::ConfigNode fit = root.section("fitting").section("achieved");
+  if (fit.has("elastic_packings"))
+    for (long v : fit.section("elastic_packings").integer_list("seeds", 0, kMaxPackingSeed, {}))
+      f.fit_elastic_seeds.push_back(static_cast<std::uint64_t>(v));
   return f;
 }
 

@@ -31,6 +31,9 @@ struct ParamsFile {
   CalibrationSetup setup;
   CalibrationTarget target;  ///< E, nu, sigma_c, sigma_t and tolerance
   std::vector<std::uint64_t> fit_seeds, verify_seeds;
+  /// The packings the fit's E and ν were measured on (`fitting.achieved.elastic_packings`);
+  /// empty where the file used the full runs alone.
+  std::vector<std::uint64_t> fit_elastic_seeds;
   /// What the file's own verification measured, one value per verify_seeds packing [Pa], [-]
   /// (`achieved.*.values`); empty statistics where the file stores none.
   Achieved verified;

@@ -59,8 +59,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   namespace dim = io::dim;
   root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
                    "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
-                   "dimensionless_rate", "strength_ratio", "triaxial", "tolerance", "seeds",
-                   "screening_packings", "verification_seeds"});
+                   "elastic_packings", "dimensionless_rate", "strength_ratio", "triaxial",
+                   "tolerance", "seeds", "screening_packings", "verification_seeds"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -82,6 +82,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   t.slit_fraction = root.number("slit_fraction", slit_fraction_range(), 0.0);
   t.rolling_friction = root.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   t.discs_per_packing = static_cast<int>(root.integer("discs_per_packing", 1, 64, 1));
+  t.elastic_packings = static_cast<int>(
+      root.integer("elastic_packings", 0, kMaxElasticPackings, kDefaultElasticPackings));
   if (root.has("dimensionless_rate"))
     t.dimensionless_rate = root.number("dimensionless_rate",
                                        Range::closed(kMinDimensionlessRate, kMaxDimensionlessRate));

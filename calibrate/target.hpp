@@ -34,6 +34,11 @@ struct TriaxialTarget {
 inline constexpr long kScreeningFrom = 8;
 inline constexpr long kScreeningDefault = 4;
 
+/// Without `elastic_packings` in TARGET.yaml, E and ν are measured on 16 packings a side: E
+/// scatters 2.2-2.8 % a packing at 14 across, and a 2 % tolerance needs 10-16 packings a side
+/// for two standard errors to fit (docs/calibration.md, "Elastic packings").
+inline constexpr long kDefaultElasticPackings = 16;
+
 /// The dimensionless loading rates a target (and `rockdem verify --rate`) may ask for [-]:
 /// below, a test takes millions of steps; above, the strengths are those of a dynamic test.
 inline constexpr double kMinDimensionlessRate = 1e-4;
@@ -61,6 +66,9 @@ struct CalibrationTarget {
   /// Brazilian discs per packing seed, [1, 64] [-]: sigma_t of a packing is their mean
   /// (CalibrationSetup::discs_per_packing).
   int discs_per_packing = 1;
+  /// Packings a side that E and ν are measured on, in [0, kMaxElasticPackings] [-]: beyond the
+  /// seeds, elastic-only tests (CalibrationSetup::elastic_packings); 0: the seeds alone.
+  int elastic_packings = kDefaultElasticPackings;
   /// Dimensionless loading rate of the strength probes and the verification, in
   /// [kMinDimensionlessRate, kMaxDimensionlessRate] [-] (CalibrationSetup::dimensionless_rate);
   /// 0: the default, 8e-3. The file's verification

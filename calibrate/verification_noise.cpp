@@ -16,13 +16,17 @@ std::string format(const char* fmt, Args... args) {
   return buffer;
 }
 
-// What resolves the property: more packings on both sides; for σt also more discs per packing.
-std::string remedy(const NoiseCheck& c, bool tensile, int discs_per_packing) {
+// What resolves the property: more packings on both sides, which for E and ν can be cheap
+// elastic-only ones; for σt also more discs per packing.
+std::string remedy(const NoiseCheck& c, const std::string& key, int discs_per_packing) {
+  const bool elastic = key == "E" || key == "nu";
   std::string r = format(
       "two standard errors fit the tolerance with %d fitting and %d verification packings "
-      "(seeds, verification_seeds in TARGET.yaml)",
-      c.packings_needed, c.packings_needed);
-  if (tensile)
+      "(%s in TARGET.yaml)",
+      c.packings_needed, c.packings_needed,
+      elastic ? "elastic_packings, elastic-only tests at a fifth of a full run each"
+              : "seeds, verification_seeds");
+  if (key == "sigma_t")
     r += format(" or fewer with more Brazilian discs per packing (discs_per_packing, now %d)",
                 discs_per_packing);
   return r;
@@ -93,7 +97,7 @@ std::vector<std::string> noise_lines(const CalibrationTarget& g, const AchievedN
     if (!c->resolves(tol)) {
       line += format("these packings cannot resolve the %s tolerance: ",
                      relative ? format("%g %%", 100.0 * tol).c_str() : format("%g", tol).c_str());
-      line += remedy(*c, std::string(name) == "sigma_t", discs_per_packing);
+      line += remedy(*c, name, discs_per_packing);
     } else {
       line += "these packings resolve the tolerance";
     }

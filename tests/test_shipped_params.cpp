@@ -80,7 +80,7 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
     const rockdem::calibrate::Statistic confined =
         stored["sigma_1"] ? stat("sigma_1") : rockdem::calibrate::Statistic{};
     const bool within = rockdem::calibrate::within_tolerance(
-        params.target, {stat("E"), stat("nu"), stat("sigma_c"), stat("sigma_t"), confined});
+        params.target, {stat("E"), stat("nu"), stat("sigma_c"), stat("sigma_t"), confined, {}});
     EXPECT_EQ(within, params.status == "calibrated") << entry.path() << " " << params.status;
   }
 }

@@ -54,6 +54,10 @@ TEST(Target, OptionalKeys) {
   EXPECT_DOUBLE_EQ(slit.rolling_friction, 1.0);
   EXPECT_EQ(t.discs_per_packing, 1);
   EXPECT_EQ(read(kGood + "discs_per_packing: 4\n").discs_per_packing, 4);
+  EXPECT_EQ(t.elastic_packings, 16);
+  EXPECT_EQ(read(kGood + "elastic_packings: 0\n").elastic_packings, 0);
+  EXPECT_EQ(calibrate::options_for(read(kGood + "elastic_packings: 8\n")).setup.elastic_packings,
+            8);
   EXPECT_EQ(t.dimensionless_rate, 0.0);
   EXPECT_DOUBLE_EQ(read(kGood + "dimensionless_rate: 0.016\n").dimensionless_rate, 0.016);
   EXPECT_EQ(t.screening_packings, 0);

@@ -57,6 +57,7 @@
 - {kind: target, file: target/resolution_too_low.yaml, expect: "'resolution'"}
 - {kind: target, file: target/strength_ratio_below_one.yaml, expect: "outside the allowed range [1, 8]"}
 - {kind: target, file: target/discs_per_packing_zero.yaml, expect: "value 0 is outside [1, 64]"}
+- {kind: target, file: target/elastic_packings_too_many.yaml, expect: "value 300 is outside [0, 256]"}
 - {kind: target, file: target/nan_strength.yaml, expect: "not a finite number"}
 - {kind: target, file: target/empty.yaml, expect: "the file is empty"}
 - {kind: params, file: params/unknown_top_key.yaml, expect: "unknown key"}
