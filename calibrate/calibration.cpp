@@ -714,9 +714,13 @@ CalibrationOutcome Driver::run() {
     for (double v : fit_elastic_modulus_.values) E.push_back(v * o_.micro.k_n / r);
     o_.fitted.E = statistic_of(E);
     o_.fitted.nu = fit_elastic_poisson_;
-    o_.fitted.elastic.seeds = fit_elastic_seeds_;
-    o_.fitted.elastic.modulus_factor = fit_carry_.modulus_factor;
-    o_.fitted.elastic.poisson_offset = fit_carry_.poisson_offset;
+    std::vector<double> full_E, full_nu;
+    for (const auto& run : final_runs_) {
+      full_E.push_back(run.response.modulus * o_.micro.k_n / r);
+      full_nu.push_back(run.response.poisson);
+    }
+    o_.fitted.elastic = {fit_elastic_seeds_, fit_carry_.modulus_factor, fit_carry_.poisson_offset,
+                         full_E, full_nu};
   }
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
@@ -809,9 +813,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
       if (seconds) *seconds += p.seconds;
     }
     const ElasticCarry carry = carry_to_elastic_packings(E, nu, elastic_E, elastic_nu, &a.E, &a.nu);
-    a.elastic.seeds = elastic_seeds;
-    a.elastic.modulus_factor = carry.modulus_factor;
-    a.elastic.poisson_offset = carry.poisson_offset;
+    a.elastic = {elastic_seeds, carry.modulus_factor, carry.poisson_offset, E, nu};
     if (progress)
       progress(
           format("verify   E and nu on %zu packings (elastic-only beyond the %zu full): E "

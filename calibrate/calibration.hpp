@@ -88,6 +88,8 @@ struct Achieved {
   struct ElasticPackings {
     std::vector<std::uint64_t> seeds;
     double modulus_factor = 1, poisson_offset = 0;  ///< [-]
+    /// The full tests' own E [Pa] and ν on the first packings, before the carry.
+    std::vector<double> full_E, full_nu;
   } elastic;
 };
 

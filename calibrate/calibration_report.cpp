@@ -156,6 +156,14 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
         g.triaxial.sigma_3 / 1e6, g.triaxial.sigma_1 / 1e6, a.sigma_1.mean / 1e6,
         a.sigma_1.std / 1e6, 100 * o.error_sigma_1, 100 * g.tolerance.sigma_1);
   md << "\n";
+  if (!a.elastic.seeds.empty())
+    md << line(
+        "E and ν are over %zu verification packings (%zu fitting): the full tests' values "
+        "carried to elastic-only tests on those packings (E × %.4f, ν %+.4f from the full to the "
+        "elastic tests on the %d shared packings; docs/calibration.md, \"Elastic packings\"). "
+        "The strengths are the full tests' on %d packings.\n\n",
+        a.elastic.seeds.size(), o.fitted.elastic.seeds.size(), a.elastic.modulus_factor,
+        a.elastic.poisson_offset, a.sigma_c.n, a.sigma_c.n);
   md << noise_table(g, achieved_noise(g, o.fitted, o.verified));
   if (g.triaxial.active())
     md << line(

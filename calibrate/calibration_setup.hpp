@@ -31,10 +31,10 @@ struct CalibrationSetup {
   /// disc costs a ninth of a UCS test (docs/calibration.md, "Slit interfaces").
   int discs_per_packing = 1;
   /// Packings E and ν are measured on, fitting and verification side each, in [0, 256] [-]:
-  /// the full runs' packings and, beyond them, elastic-only tests (a fifth of a full run) that
-  /// the full tests' E and ν are carried to (calibrate/elastic_packings.hpp). E scatters about
-  /// 2 % a packing, so a 2 % tolerance needs about ten packings a side; 0, or no more than the
-  /// seeds: the full runs alone.
+  /// the full runs' packings and, beyond them, elastic-only tests (a fifth to a third of a full
+  /// run) that the full tests' E and ν are carried to (calibrate/elastic_packings.hpp). E scatters
+  /// 2.2-2.8 % a packing at 14 across, so a 2 % tolerance needs 10-16 packings a side; 0, or no
+  /// more than the seeds: the full runs alone.
   int elastic_packings = 0;
   double local_damping = 0.7;  ///< Cundall local damping [-]
   double time_step_safety = 0.9;

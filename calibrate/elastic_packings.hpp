@@ -2,8 +2,8 @@
 // E and ν on more packings than the full tests. The packing-to-packing scatter of E (about 2 % a
 // packing at 14 particles across) is a property of the packing, not of the failure: an
 // elastic-only test on the same packing tracks its full test's E within a few tenths of a per
-// cent, at a fifth of its cost. So the full tests' E and ν on n packings are carried to N > n
-// packings by elastic-only tests on all N (the n first): the ratio (E) and difference (ν) of
+// cent, at a fifth to a third of its cost. So the full tests' E and ν on n packings are carried to
+// N > n packings by elastic-only tests on all N (the n first): the ratio (E) and difference (ν) of
 // the full tests to the elastic tests on the n shared packings, applied to the N elastic
 // values. The mean is then the ratio estimate mean_full(n) x mean_elastic(N)/mean_elastic(n),
 // whose scatter is the N packings' (docs/calibration.md, "Elastic packings").

@@ -50,11 +50,14 @@ void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
     y << YAML::Key << "elastic_packings" << YAML::Value << YAML::Flow << YAML::BeginMap;
     emit_seeds(y, "seeds", a.elastic.seeds);
     y << YAML::Key << "E_factor" << YAML::Value << a.elastic.modulus_factor << YAML::Key
-      << "nu_offset" << YAML::Value << a.elastic.poisson_offset << YAML::EndMap
+      << "nu_offset" << YAML::Value << a.elastic.poisson_offset;
+    y << YAML::Key << "full_E" << YAML::Value << YAML::BeginSeq;
+    for (double v : a.elastic.full_E) y << v / 1e6;
+    y << YAML::EndSeq << YAML::Key << "full_nu" << YAML::Value << a.elastic.full_nu << YAML::EndMap
       << YAML::Comment(
              "E and nu above: elastic-only tests on these packings, carried from the full "
-             "tests on the first ones (x E_factor, + nu_offset; docs/calibration.md, \"Elastic "
-             "packings\")");
+             "tests on the first ones (full_E in MPa, full_nu; x E_factor, + nu_offset; "
+             "docs/calibration.md, \"Elastic packings\")");
   }
   y << YAML::EndMap;
 }
@@ -308,7 +311,7 @@ void read_verified(const io::ConfigNode& root, ParamsFile& f) {
   Achieved v;
   if (a.has("elastic_packings")) {
     const io::ConfigNode e = a.section("elastic_packings");
-    e.allow_keys({"seeds", "E_factor", "nu_offset"});
+    e.allow_keys({"seeds", "E_factor", "nu_offset", "full_E", "full_nu"});
     for (long s : e.integer_list("seeds", 0, kMaxPackingSeed, {}))
       v.elastic.seeds.push_back(static_cast<std::uint64_t>(s));
     if (v.elastic.seeds.size() < f.verify_seeds.size() ||
@@ -316,6 +319,14 @@ void read_verified(const io::ConfigNode& root, ParamsFile& f) {
       e.fail("seeds", "must begin with verification.seeds");
     v.elastic.modulus_factor = e.number("E_factor", io::Range::positive(), 1.0);
     v.elastic.poisson_offset = e.number("nu_offset", io::Range::closed(-1.0, 1.0), 0.0);
+    v.elastic.full_E = e.number_list("full_E", io::Range::positive());
+    for (double& x : v.elastic.full_E) x *= 1e6;
+    v.elastic.full_nu = e.number_list("full_nu", io::Range::closed(-1.0, 1.0));
+    for (const auto* list : {&v.elastic.full_E, &v.elastic.full_nu})
+      if (!list->empty() && list->size() != f.verify_seeds.size())
+        e.fail(list == &v.elastic.full_E ? "full_E" : "full_nu",
+               "has " + std::to_string(list->size()) + " entries, but verification.seeds " +
+                   std::to_string(f.verify_seeds.size()));
   }
   const auto values = [&](const char* key, io::Range range, double scale, bool carried) {
     const io::ConfigNode s = a.section(key);

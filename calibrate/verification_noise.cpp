@@ -24,7 +24,7 @@ std::string remedy(const NoiseCheck& c, const std::string& key, int discs_per_pa
       "two standard errors fit the tolerance with %d fitting and %d verification packings "
       "(%s in TARGET.yaml)",
       c.packings_needed, c.packings_needed,
-      elastic ? "elastic_packings, elastic-only tests at a fifth of a full run each"
+      elastic ? "elastic_packings, elastic-only tests at a fifth to a third of a full run,"
               : "seeds, verification_seeds");
   if (key == "sigma_t")
     r += format(" or fewer with more Brazilian discs per packing (discs_per_packing, now %d)",

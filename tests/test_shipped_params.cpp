@@ -1,7 +1,8 @@
 // "Checking fitted macro properties in CI": every parameter file shipped in data/params is
 // verified again with the current code. The CI variant is faithful but smaller: the same
 // specimens, resolution, rate and micro-parameters, on the first of the file's verification
-// packings only (the full check, `rockdem verify FILE`, runs all of them); the properties that
+// packings only (the full check, `rockdem verify FILE`, runs all of them), with a file's
+// elastic packings for E and ν (docs/calibration.md, "Elastic packings"); the properties that
 // packing gives must match the per-packing values stored in the file, which `rockdem
 // calibrate` measured, within 0.5 % (ν: 0.002).
 #include <gtest/gtest.h>
@@ -60,14 +61,25 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
     const YAML::Node change = rerun_report["change_against_file"];
     ASSERT_TRUE(change) << entry.path();
     EXPECT_EQ(change["pairs"].as<int>(), 1);
+    // With elastic packings the file's E and ν are carried over all of them, and a rerun on one
+    // packing carries them with that packing's own factor: there the full tests' own values are
+    // compared, and the paired change, a constant factor over the elastic packings, is still the
+    // first values' ratio.
+    const YAML::Node stored_elastic = stored["elastic_packings"];
     for (const char* key : {"E", "nu", "sigma_c", "sigma_t", "sigma_1"}) {
       if (!stored[key]) continue;  // sigma_1: only with a triaxial target
-      const double expected = stored[key]["values"][0].as<double>();
-      const double got = rerun[key]["values"][0].as<double>();
-      const double tolerance = std::string(key) == "nu" ? 0.002 : 0.005 * std::abs(expected);
+      const std::string k = key;
+      const bool carried = stored_elastic && (k == "E" || k == "nu");
+      const double expected = carried ? stored_elastic["full_" + k][0].as<double>()
+                                      : stored[key]["values"][0].as<double>();
+      const double got = carried ? rerun["elastic_packings"]["full_" + k][0].as<double>()
+                                 : rerun[key]["values"][0].as<double>();
+      const double tolerance = k == "nu" ? 0.002 : 0.005 * std::abs(expected);
       EXPECT_NEAR(got, expected, tolerance) << entry.path() << " " << key;
-      if (std::string(key) == "sigma_1") continue;  // not paired
-      const double paired = std::string(key) == "nu" ? got - expected : got / expected - 1.0;
+      if (k == "sigma_1") continue;  // not paired
+      const double first = stored[key]["values"][0].as<double>();
+      const double rerun_first = rerun[key]["values"][0].as<double>();
+      const double paired = k == "nu" ? rerun_first - first : rerun_first / first - 1.0;
       EXPECT_NEAR(change[key]["mean"].as<double>(), paired, 1e-8) << entry.path() << " " << key;
     }
     // The status the file claims agrees with its own numbers.

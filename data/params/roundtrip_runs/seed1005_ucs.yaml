@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.898784194e+10  # Pa, gauge strain
-nu: 0.2035913719
-sigma_c: 33601919.23  # Pa
-E_platen: 1.793503867e+10  # Pa, platen strain
+E: 1.902775874e+10  # Pa, gauge strain
+nu: 0.2035879735
+sigma_c: 34159685.96  # Pa
+E_platen: 1.797224652e+10  # Pa, platen strain
 fit: {stress_window: [0.1, 0.5], samples: 7}
-peak_force: 65977.21414  # N
-peak_strain: 0.002079109694
+peak_force: 67072.38657  # N
+peak_strain: 0.002100567
 particles: 4828
 bonds: 16924
 coordination_number: 7.010770505
-broken_bonds: {tensile: 1313, shear: 431}
-steps: 18151
-dt: 1.942867373e-07  # s
-dt_critical: 2.158741525e-07  # s
-wall_seconds: 8.737050602
-setup_seconds: 0.006563025
-particle_steps_per_second: 10030046.98
-neighbour_rebuilds: 7
+broken_bonds: {tensile: 1296, shear: 473}
+steps: 18481
+dt: 1.940877793e-07  # s
+dt_critical: 2.156530881e-07  # s
+wall_seconds: 9.122512751
+setup_seconds: 0.006674937
+particle_steps_per_second: 9780887.178
+neighbour_rebuilds: 5
 stop_reason: post_peak
-energy: {boundary_work: 8.024031622, initial: 0, kinetic: 0.02568924977, bonds: 3.086773592, contacts: 0.4443052287, damping: 2.672372227, friction: 0.9800328361, broken_bonds: 0.8152226473, balance_error: 4.538354395e-05}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 8.198799961, initial: 0, kinetic: 0.02594068034, bonds: 3.346548358, contacts: 0.5301951766, damping: 2.494199979, friction: 0.9634304196, broken_bonds: 0.8391145413, balance_error: 7.674210653e-05}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,19 @@ specimen:
   porosity: 0.3953063263
   mean_overlap: 0.0003294643691
   max_overlap: 0.001892232848
-  residual_stress: 4168437.389  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 4176987.839  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.3863541725  # 1/s
+strain_rate: 0.3861410834  # 1/s
 files:
   curve_csv: seed1005_ucs_curve.csv
   curve_png: seed1005_ucs_curve.png
   breaks_csv: seed1005_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 379452b-dirty
-  date: 2026-12-23T14:41:01Z
+  commit: 66c35e2-dirty
+  date: 2026-12-23T17:16:08Z
   command: ""
   inputs:
     {}

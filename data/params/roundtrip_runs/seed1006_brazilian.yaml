@@ -1,24 +1,24 @@
 test: brazilian
 config: <calibration>
-sigma_t: 7410792.453  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.7859425869  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+sigma_t: 7404543.931  # Pa, 2F/(pi D t)
+first_breaks_radius: 0.7859444166  # mean rho/R of the first pre-peak breaks; uniform = 0.67
 first_breaks_central_fraction: 0  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.3859649123  # share within R/2; uniform = 0.25
-peak_force: 14551.05696  # N
-peak_strain: 0.003125048824
+prepeak_breaks_central_fraction: 0.3805309735  # share within R/2; uniform = 0.25
+peak_force: 14538.78801  # N
+peak_strain: 0.003117856249
 particles: 1204
 bonds: 4152
 coordination_number: 6.897009967
-broken_bonds: {tensile: 267, shear: 57}
+broken_bonds: {tensile: 262, shear: 55}
 steps: 13201
-dt: 1.962063747e-07  # s
-dt_critical: 2.18007083e-07  # s
-wall_seconds: 1.612771682
-setup_seconds: 0.002164805
-particle_steps_per_second: 9855086.233
+dt: 1.96005451e-07  # s
+dt_critical: 2.177838344e-07  # s
+wall_seconds: 1.655854435
+setup_seconds: 0.002083891
+particle_steps_per_second: 9598672.241
 neighbour_rebuilds: 2
 stop_reason: post_peak
-energy: {boundary_work: 1.070954809, initial: 0, kinetic: 0.007756643737, bonds: 0.378010168, contacts: 0.1230353394, damping: 0.3606422158, friction: 0.06880284629, broken_bonds: 0.1332393524, balance_error: 0.0004965255038}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 1.068334285, initial: 0, kinetic: 0.006308550023, bonds: 0.3992156514, contacts: 0.1349150668, damping: 0.334999373, friction: 0.06311677175, broken_bonds: 0.1300366908, balance_error: 0.0002413277645}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -31,11 +31,11 @@ specimen:
   porosity: 0.3938474872
   mean_overlap: 0.006849583576
   max_overlap: 0.03303617497
-  residual_stress: 92552226.12  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 92742072.59  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.772708345  # 1/s
+strain_rate: 0.7722821669  # 1/s
 files:
   curve_csv: seed1006_brazilian_curve.csv
   curve_png: seed1006_brazilian_curve.png
@@ -43,8 +43,8 @@ files:
   breaks_png: seed1006_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 379452b-dirty
-  date: 2026-12-23T14:41:07Z
+  commit: 66c35e2-dirty
+  date: 2026-12-23T17:16:16Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.957363153e+10  # Pa, gauge strain
-nu: 0.2070532573
-sigma_c: 34129003.45  # Pa
-E_platen: 1.831594567e+10  # Pa, platen strain
+E: 1.96158325e+10  # Pa, gauge strain
+nu: 0.2070540341
+sigma_c: 34323277.87  # Pa
+E_platen: 1.835369018e+10  # Pa, platen strain
 fit: {stress_window: [0.1, 0.5], samples: 7}
-peak_force: 67012.14159  # N
-peak_strain: 0.002122462851
+peak_force: 67393.59852  # N
+peak_strain: 0.002119119938
 particles: 4828
 bonds: 17160
 coordination_number: 7.108533554
-broken_bonds: {tensile: 1310, shear: 467}
+broken_bonds: {tensile: 1275, shear: 464}
 steps: 18481
-dt: 1.946218708e-07  # s
-dt_critical: 2.162465231e-07  # s
-wall_seconds: 8.984926933
-setup_seconds: 0.006541515
-particle_steps_per_second: 9930661.503
+dt: 1.944225696e-07  # s
+dt_critical: 2.160250773e-07  # s
+wall_seconds: 9.62180259
+setup_seconds: 0.006570599
+particle_steps_per_second: 9273342.2
 neighbour_rebuilds: 11
 stop_reason: post_peak
-energy: {boundary_work: 7.973166691, initial: 0, kinetic: 0.01592620063, bonds: 3.664420096, contacts: 0.5371332249, damping: 2.198852548, friction: 0.7224673508, broken_bonds: 0.8364817576, balance_error: 0.0002652004692}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 7.978572693, initial: 0, kinetic: 0.01875492434, bonds: 3.811519401, contacts: 0.5538993285, damping: 2.098996418, friction: 0.667881268, broken_bonds: 0.8291112381, balance_error: 0.0001992693866}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,19 @@ specimen:
   porosity: 0.3896777258
   mean_overlap: 0.0009940607708
   max_overlap: 0.005086073735
-  residual_stress: 12597670.88  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 12623511.68  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.3863541725  # 1/s
+strain_rate: 0.3861410834  # 1/s
 files:
   curve_csv: seed1006_ucs_curve.csv
   curve_png: seed1006_ucs_curve.png
   breaks_csv: seed1006_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 379452b-dirty
-  date: 2026-12-23T14:41:06Z
+  commit: 66c35e2-dirty
+  date: 2026-12-23T17:16:14Z
   command: ""
   inputs:
     {}

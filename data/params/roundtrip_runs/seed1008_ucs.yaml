@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.949645525e+10  # Pa, gauge strain
-nu: 0.2043084815
-sigma_c: 35241702.8  # Pa
-E_platen: 1.831601794e+10  # Pa, platen strain
+E: 1.953831191e+10  # Pa, gauge strain
+nu: 0.204295897
+sigma_c: 35127056.27  # Pa
+E_platen: 1.835292331e+10  # Pa, platen strain
 fit: {stress_window: [0.1, 0.5], samples: 8}
-peak_force: 69196.92166  # N
-peak_strain: 0.002299660614
+peak_force: 68971.81373  # N
+peak_strain: 0.002221918193
 particles: 4828
 bonds: 17213
 coordination_number: 7.130488815
-broken_bonds: {tensile: 1690, shear: 499}
-steps: 20461
-dt: 1.940893138e-07  # s
-dt_critical: 2.156547931e-07  # s
-wall_seconds: 10.08525963
-setup_seconds: 0.006555561
-particle_steps_per_second: 9795058.491
+broken_bonds: {tensile: 1528, shear: 488}
+steps: 19801
+dt: 1.93890558e-07  # s
+dt_critical: 2.154339533e-07  # s
+wall_seconds: 9.839887842
+setup_seconds: 0.006506447
+particle_steps_per_second: 9715479.438
 neighbour_rebuilds: 8
 stop_reason: post_peak
-energy: {boundary_work: 9.139219101, initial: 9.364463535e-28, kinetic: 0.01572678086, bonds: 4.154251195, contacts: 0.6162373742, damping: 2.453113168, friction: 0.929083482, broken_bonds: 0.9727129329, balance_error: 0.0002085333745}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 8.769413586, initial: 9.383672261e-28, kinetic: 0.02001211591, bonds: 3.54811373, contacts: 0.5193101763, damping: 2.618807353, friction: 1.149118912, broken_bonds: 0.9148236546, balance_error: 8.80737415e-05}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,19 @@ specimen:
   porosity: 0.3895395575
   mean_overlap: 0.001314415842
   max_overlap: 0.007156735527
-  residual_stress: 17426072.87  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 17461817.86  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.3863541725  # 1/s
+strain_rate: 0.3861410834  # 1/s
 files:
   curve_csv: seed1008_ucs_curve.csv
   curve_png: seed1008_ucs_curve.png
   breaks_csv: seed1008_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 379452b-dirty
-  date: 2026-12-23T14:41:18Z
+  commit: 66c35e2-dirty
+  date: 2026-12-23T17:16:26Z
   command: ""
   inputs:
     {}
