@@ -1,8 +1,10 @@
 #include "calibrate/target.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 #include <utility>
 
+#include "calibrate/calibration.hpp"
 #include "calibrate/calibration_setup.hpp"
 #include "calibrate/hoek_brown.hpp"
 #include "calibrate/lab_config.hpp"
@@ -22,6 +24,20 @@ void check_disc_seeds(const io::ConfigNode& root, const CalibrationTarget& t) {
   const std::string shared = shared_packing(t.seeds, t.verification_seeds, t.discs_per_packing);
   if (!shared.empty())
     root.fail("verification_seeds", shared + "; verification needs fresh packings");
+}
+
+/// The elastic packings continue each side's seeds; they must stay valid packing seeds too.
+void check_elastic_seeds(const io::ConfigNode& root, const CalibrationTarget& t) {
+  CalibrationSetup setup;
+  setup.elastic_packings = t.elastic_packings;
+  try {
+    elastic_seeds_for(setup, t.seeds, t.verification_seeds);
+  } catch (const std::invalid_argument&) {
+    root.fail("elastic_packings", std::to_string(t.elastic_packings) +
+                                      " packings a side run past the largest packing seed (" +
+                                      std::to_string(kMaxPackingSeed) +
+                                      ") after the seeds; choose smaller seeds or fewer packings");
+  }
 }
 
 // `triaxial: {sigma_3: 5 MPa, sigma_1: 169 MPa}` or `{sigma_3: 5 MPa, hoek_brown_m: 17}`.
@@ -116,6 +132,7 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   else
     t.screening_packings = static_cast<int>(screening_default);
   check_disc_seeds(root, t);
+  check_elastic_seeds(root, t);
   return t;
 }
 

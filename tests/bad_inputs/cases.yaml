@@ -58,6 +58,7 @@
 - {kind: target, file: target/strength_ratio_below_one.yaml, expect: "outside the allowed range [1, 8]"}
 - {kind: target, file: target/discs_per_packing_zero.yaml, expect: "value 0 is outside [1, 64]"}
 - {kind: target, file: target/elastic_packings_too_many.yaml, expect: "value 300 is outside [0, 256]"}
+- {kind: target, file: target/elastic_packings_past_largest_seed.yaml, expect: "run past the largest packing seed"}
 - {kind: target, file: target/nan_strength.yaml, expect: "not a finite number"}
 - {kind: target, file: target/empty.yaml, expect: "the file is empty"}
 - {kind: params, file: params/unknown_top_key.yaml, expect: "unknown key"}

@@ -1,0 +1,5 @@
+rock: test-rock
+target: {E: 18690 MPa, nu: 0.23, sigma_c: 127 MPa, sigma_t: 12 MPa}
+density: 2500 kg/m^3
+seeds: [1099511627770]
+verification_seeds: [1]
