@@ -238,6 +238,7 @@ class Driver {
                                                   ProbeKind kind, int round, bool screen);
   void record_probe(const MicroParameters& m, ProbeKind kind, int round,
                     const std::vector<ProbeResult>& runs);
+  void count_cost(const ProbeResult& r, ProbeKind kind);
   std::size_t screening_count() const {
     const auto all = opt_.fit_seeds.size(), n = static_cast<std::size_t>(opt_.screening_packings);
     return n > 0 && n < all ? n : all;
@@ -344,11 +345,7 @@ void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
   const DimensionlessMicro p{m.k_T / m.k_n, m.R_T / m.R_n, m.friction};
   const bool every_packing = runs.size() == opt_.fit_seeds.size();
   for (const auto& r : runs) {
-    o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : opt_.setup.tests_per_full_run();
-    o_.simulated_tests += r.dem_runs;
-    o_.journaled += r.from_journal ? 1 : 0;
-    o_.dem_seconds += r.seconds;
-    (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
+    count_cost(r, kind);
     if (kind == ProbeKind::kStrength) full_runs_.push_back({p.stiffness_ratio, r, every_packing});
   }
   DimensionlessMacro screening_mean;
@@ -356,6 +353,14 @@ void Driver::record_probe(const MicroParameters& m, ProbeKind kind, int round,
     screening_mean = mean_of({runs.begin(), runs.begin() + screening_count()});
   o_.probes.push_back({kind, p, mean_of(runs), round, m.R_n / (m.k_n * opt_.setup.radius),
                        static_cast<int>(runs.size()), screening_mean});
+}
+
+void Driver::count_cost(const ProbeResult& r, ProbeKind kind) {
+  o_.laboratory_tests += kind == ProbeKind::kElastic ? 1 : opt_.setup.tests_per_full_run();
+  o_.simulated_tests += r.dem_runs;
+  o_.journaled += r.from_journal ? 1 : 0;
+  o_.dem_seconds += r.seconds;
+  (kind == ProbeKind::kElastic ? o_.elastic_runs : o_.strength_runs) += 1;
 }
 
 // The screening packings' draw, measured in pairs: over the strength probes that ran on every
@@ -611,11 +616,7 @@ void Driver::carry_fit_to_elastic_packings() {
   for (const auto& r : elastic) {
     elastic_E.push_back(r.response.modulus);
     elastic_nu.push_back(r.response.poisson);
-    o_.laboratory_tests += 1;
-    o_.simulated_tests += r.dem_runs;
-    o_.journaled += r.from_journal ? 1 : 0;
-    o_.dem_seconds += r.seconds;
-    o_.elastic_runs += 1;
+    count_cost(r, ProbeKind::kElastic);
   }
   fit_carry_ = carry_to_elastic_packings(full_E, full_nu, elastic_E, elastic_nu,
                                          &fit_elastic_modulus_, &fit_elastic_poisson_);
@@ -719,8 +720,7 @@ CalibrationOutcome Driver::run() {
       full_E.push_back(run.response.modulus * o_.micro.k_n / r);
       full_nu.push_back(run.response.poisson);
     }
-    o_.fitted.elastic = {fit_elastic_seeds_, fit_carry_.modulus_factor, fit_carry_.poisson_offset,
-                         full_E, full_nu};
+    o_.fitted.elastic = {fit_carry_, fit_elastic_seeds_, full_E, full_nu};
   }
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
@@ -813,7 +813,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
       if (seconds) *seconds += p.seconds;
     }
     const ElasticCarry carry = carry_to_elastic_packings(E, nu, elastic_E, elastic_nu, &a.E, &a.nu);
-    a.elastic = {elastic_seeds, carry.modulus_factor, carry.poisson_offset, E, nu};
+    a.elastic = {carry, elastic_seeds, E, nu};
     if (progress)
       progress(
           format("verify   E and nu on %zu packings (elastic-only beyond the %zu full): E "

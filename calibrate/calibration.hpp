@@ -79,15 +79,21 @@ struct ProbeRecord {
 enum class CalibrationStatus { kCalibrated, kUnreachable, kUnverified };
 const char* status_name(CalibrationStatus s);
 
+/// The full tests' E and ν against elastic-only tests on the same packings
+/// (calibrate/elastic_packings.hpp).
+struct ElasticCarry {
+  double modulus_factor = 1;  ///< mean full E over mean elastic E on the shared packings [-]
+  double poisson_offset = 0;  ///< mean full ν minus mean elastic ν there [-]
+};
+
 struct Achieved {
   Statistic E, nu, sigma_c, sigma_t;  ///< [Pa], [-]
   Statistic sigma_1;  ///< the triaxial tests' peak axial stress [Pa]; n = 0 when none ran
   /// With elastic packings (CalibrationSetup::elastic_packings): the packings that E's and ν's
   /// values belong to, the full tests' first, and the carry from the full tests to them
   /// (calibrate/elastic_packings.hpp); no seeds: E and ν are the full tests' own.
-  struct ElasticPackings {
+  struct ElasticPackings : ElasticCarry {
     std::vector<std::uint64_t> seeds;
-    double modulus_factor = 1, poisson_offset = 0;  ///< [-]
     /// The full tests' own E [Pa] and ν on the first packings, before the carry.
     std::vector<double> full_E, full_nu;
   } elastic;

@@ -25,10 +25,6 @@ std::vector<std::uint64_t> elastic_seeds(const std::vector<std::uint64_t>& full,
 /// (the n first on the same packings): `E` and `nu` receive one value per elastic packing,
 /// elastic_E[i] x factor and elastic_nu[i] + offset. Throws std::invalid_argument when there
 /// are fewer elastic values than full ones, or none.
-struct ElasticCarry {
-  double modulus_factor = 1;  ///< mean full E over mean elastic E on the shared packings [-]
-  double poisson_offset = 0;  ///< mean full ν minus mean elastic ν there [-]
-};
 ElasticCarry carry_to_elastic_packings(const std::vector<double>& full_E,
                                        const std::vector<double>& full_nu,
                                        const std::vector<double>& elastic_E,

@@ -37,7 +37,11 @@ void emit_statistic(YAML::Emitter& y, const char* key, const Statistic& s, doubl
   y << YAML::EndSeq << YAML::EndMap;
 }
 
-void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds);
+void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds) {
+  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (auto s : seeds) y << s;
+  y << YAML::EndSeq;
+}
 
 void emit_achieved(YAML::Emitter& y, const char* key, const Achieved& a) {
   y << YAML::Key << key << YAML::Value << YAML::BeginMap;
@@ -127,12 +131,6 @@ void emit_change(YAML::Emitter& y, const AchievedChange& c) {
       << YAML::EndMap;
   }
   y << YAML::EndMap << YAML::Comment("relative, nu absolute; std_error 0 with one pair");
-}
-
-void emit_seeds(YAML::Emitter& y, const char* key, const std::vector<std::uint64_t>& seeds) {
-  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (auto s : seeds) y << s;
-  y << YAML::EndSeq;
 }
 
 }  // namespace

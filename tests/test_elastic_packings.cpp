@@ -104,9 +104,9 @@ TEST(ElasticPackings, CalibrationFitsAndVerifiesEOnTheElasticPackings) {
   const double elastic_mean = (elastic[0] + elastic[1] + elastic[2] + elastic[3]) / 4;
   EXPECT_NEAR(out.verified.E.mean / (full.E.mean * elastic_mean / elastic[0]), 1.0, 1e-12);
   EXPECT_NEAR(out.verified.elastic.modulus_factor, full.E.mean / elastic[0], 1e-12);
-  // The elastic test tracks the full test on the same packing: within 0.3 % at 14 across
-  // (docs/calibration.md, "Elastic packings"), 5 % on these 8-across specimens.
-  EXPECT_NEAR(out.verified.elastic.modulus_factor, 1.0, 0.1);
+  // That the elastic test tracks the full test on the same packing is checked where it holds,
+  // 12 across (Skips.ElasticOnlyProbeGivesTheFullTestsModulus); these 8-across specimens
+  // differ by 5 % (docs/calibration.md, "Elastic packings").
   EXPECT_NE(elastic[1], elastic[0]);  // and other packings are other packings
   // Four elastic runs a side beyond the elastic search's, each counted once.
   int searched = 0;
