@@ -271,6 +271,13 @@ class Driver {
     for (int k = 0; k <= steps; ++k) visit(std::exp(lq_min + (lq_max - lq_min) * k / steps));
   }
   void carry_fit_to_elastic_packings();
+  /// The setup with the fit's elastic_packing_strain (once carry_fit_to_elastic_packings set it).
+  CalibrationSetup setup_with_carry_strain() const {
+    CalibrationSetup s = opt_.setup;
+    s.elastic_packing_strain = o_.elastic_packing_strain;
+    return s;
+  }
+  void fitted_on_elastic_packings();
   void finish_verification();
   bool describe_triaxial_miss();
 
@@ -607,7 +614,13 @@ void Driver::describe_strength_ratio_family() {
 void Driver::carry_fit_to_elastic_packings() {
   const auto seeds = elastic_seeds_for(opt_.setup, opt_.fit_seeds, opt_.verify_seeds).fitting;
   if (seeds.size() <= opt_.fit_seeds.size() || final_runs_.empty()) return;
-  const auto elastic = run_elastic_probes(opt_.setup, final_probe_micro_, seeds, journal_);
+  const DimensionlessMacro full = mean_of(final_runs_);
+  const MicroParameters& m = final_probe_micro_;
+  const double r = opt_.setup.radius;
+  // The fit's own sigma_c / E (dimensionless: sigma_c r^2/R_n over E r/k_n, times R_n/(k_n r)).
+  o_.elastic_packing_strain = 0.4 * full.compressive / full.modulus * (m.R_n / (m.k_n * r));
+  const auto elastic = run_elastic_probes(elastic_packing_setup(setup_with_carry_strain()),
+                                          final_probe_micro_, seeds, journal_);
   std::vector<double> full_E, full_nu, elastic_E, elastic_nu;
   for (const auto& r : final_runs_) {
     full_E.push_back(r.response.modulus);
@@ -621,20 +634,33 @@ void Driver::carry_fit_to_elastic_packings() {
   fit_carry_ = carry_to_elastic_packings(full_E, full_nu, elastic_E, elastic_nu,
                                          &fit_elastic_modulus_, &fit_elastic_poisson_);
   fit_elastic_seeds_ = seeds;
-  const DimensionlessMacro full = mean_of(final_runs_);
   DimensionlessMacro measured = full;
   measured.modulus = fit_elastic_modulus_.mean;
   measured.poisson = fit_elastic_poisson_.mean;
-  const MicroParameters& m = final_probe_micro_;
-  const double r = opt_.setup.radius;
   o_.fit_response = corrected_response(measured, m.R_n / (m.k_n * r), &final_k_n_, &final_rho_);
   final_scale_c_ = o_.fit_response.compressive / full.compressive;
   final_scale_t_ = o_.fit_response.tensile / full.tensile;
   say(
-      format("fitting E and nu on %zu packings (elastic-only beyond the %zu full): E r/k_n %.4f "
-             "against %.4f on the full runs, nu %.4f against %.4f",
-             seeds.size(), final_runs_.size(), measured.modulus, full.modulus, measured.poisson,
-             full.poisson));
+      format("fitting E and nu on %zu packings (elastic-only beyond the %zu full, to a strain of "
+             "%.3g %%): E r/k_n %.4f against %.4f on the full runs, nu %.4f against %.4f",
+             seeds.size(), final_runs_.size(), 100.0 * o_.elastic_packing_strain, measured.modulus,
+             full.modulus, measured.poisson, full.poisson));
+}
+
+// The fitted E and ν are the elastic packings' carried values at the result's k_n; the full
+// tests' own values are kept beside them.
+void Driver::fitted_on_elastic_packings() {
+  const double r = opt_.setup.radius;
+  std::vector<double> E;
+  for (double v : fit_elastic_modulus_.values) E.push_back(v * o_.micro.k_n / r);
+  o_.fitted.E = statistic_of(E);
+  o_.fitted.nu = fit_elastic_poisson_;
+  std::vector<double> full_E, full_nu;
+  for (const auto& run : final_runs_) {
+    full_E.push_back(run.response.modulus * o_.micro.k_n / r);
+    full_nu.push_back(run.response.poisson);
+  }
+  o_.fitted.elastic = {fit_carry_, fit_elastic_seeds_, full_E, full_nu};
 }
 
 void Driver::finish_verification() {
@@ -642,8 +668,8 @@ void Driver::finish_verification() {
   double seconds = 0.0;
   const std::size_t reused_before = journal_.reused();
   const auto elastic = elastic_seeds_for(opt_.setup, opt_.fit_seeds, opt_.verify_seeds);
-  o_.verified = verify(opt_.setup, o_.micro, opt_.verify_seeds, journal_, &runs, &seconds,
-                       opt_.progress, opt_.output_dir, elastic.verification);
+  o_.verified = verify(setup_with_carry_strain(), o_.micro, opt_.verify_seeds, journal_, &runs,
+                       &seconds, opt_.progress, opt_.output_dir, elastic.verification);
   o_.verify_runs = static_cast<int>(opt_.verify_seeds.size());
   o_.laboratory_tests += opt_.setup.tests_per_verification() * o_.verify_runs;
   if (!o_.verified.elastic.seeds.empty()) {
@@ -710,18 +736,7 @@ CalibrationOutcome Driver::run() {
     run.response.tensile *= final_scale_t_;
   }
   o_.fitted = achieved_from(corrected, o_.micro, r);
-  if (!fit_elastic_seeds_.empty()) {
-    std::vector<double> E;
-    for (double v : fit_elastic_modulus_.values) E.push_back(v * o_.micro.k_n / r);
-    o_.fitted.E = statistic_of(E);
-    o_.fitted.nu = fit_elastic_poisson_;
-    std::vector<double> full_E, full_nu;
-    for (const auto& run : final_runs_) {
-      full_E.push_back(run.response.modulus * o_.micro.k_n / r);
-      full_nu.push_back(run.response.poisson);
-    }
-    o_.fitted.elastic = {fit_carry_, fit_elastic_seeds_, full_E, full_nu};
-  }
+  if (!fit_elastic_seeds_.empty()) fitted_on_elastic_packings();
   if (!accepted) describe_unreachable(d, k_n, rho);
   finish_verification();
   const bool triaxial_missed = describe_triaxial_miss();
@@ -804,7 +819,8 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
   Achieved a{statistic_of(E), statistic_of(nu),       statistic_of(c),
              statistic_of(t), statistic_of(confined), {}};
   if (elastic_seeds.size() > seeds.size()) {
-    const auto elastic = run_elastic_probes(setup, micro, elastic_seeds, journal);
+    const auto elastic =
+        run_elastic_probes(elastic_packing_setup(setup), micro, elastic_seeds, journal);
     std::vector<double> elastic_E, elastic_nu;
     for (const auto& p : elastic) {
       elastic_E.push_back(p.response.modulus * micro.k_n / setup.radius);

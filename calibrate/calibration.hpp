@@ -128,6 +128,9 @@ struct CalibrationOutcome {
   double stretch = 0;            ///< R_n / (k_n r) of the result [-]
   double poisson_offset = 0;     ///< nu of full tests minus the elastic curve [-]
   double modulus_factor = 1;     ///< E of full tests over the elastic curve [-]
+  /// Platen strain of the elastic packings' tests (CalibrationSetup::elastic_packing_strain);
+  /// 0 when there were none [-].
+  double elastic_packing_strain = 0;
   /// Screening: all-packing over screening-packing means of sigma_c and sigma_t, applied to
   /// the screening strength probes (CalibrationOptions::screening_packings) [-].
   double screening_factor_c = 1, screening_factor_t = 1;

@@ -160,10 +160,11 @@ void write_calibration_report(const std::string& report_path, const CalibrationT
     md << line(
         "E and ν are over %zu verification packings (%zu fitting): the full tests' values "
         "carried to elastic-only tests on those packings (E × %.4f, ν %+.4f from the full to the "
-        "elastic tests on the %d shared packings; docs/calibration.md, \"Elastic packings\"). "
-        "The strengths are the full tests' on %d packings.\n\n",
+        "elastic tests on the %d shared packings; docs/calibration.md, \"Elastic packings\"), "
+        "strained to %.3g %%, 0.4 × the fit's own σc/E. The strengths are the full tests' on %d "
+        "packings.\n\n",
         a.elastic.seeds.size(), o.fitted.elastic.seeds.size(), a.elastic.modulus_factor,
-        a.elastic.poisson_offset, a.sigma_c.n, a.sigma_c.n);
+        a.elastic.poisson_offset, a.sigma_c.n, 100.0 * o.elastic_packing_strain, a.sigma_c.n);
   md << noise_table(g, achieved_noise(g, o.fitted, o.verified));
   if (g.triaxial.active())
     md << line(

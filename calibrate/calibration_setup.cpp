@@ -67,6 +67,12 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   return read_lab_config(io::ConfigNode(n, "<calibration>", ""), test);
 }
 
+CalibrationSetup elastic_packing_setup(const CalibrationSetup& s) {
+  CalibrationSetup e = s;
+  if (s.elastic_packing_strain > 0.0) e.elastic_strain = s.elastic_packing_strain;
+  return e;
+}
+
 std::string disc_packing_out_of_range(const std::vector<std::uint64_t>& seeds,
                                       int discs_per_packing) {
   const auto limit = static_cast<std::uint64_t>(kMaxPackingSeed);

@@ -63,6 +63,12 @@ struct CalibrationSetup {
   /// Platen strain of the elastic-only runs [-]; 0: 40 % of the target's sigma_c / E, the
   /// strain range that the E window (10-50 % of the peak) of the full test spans.
   double elastic_strain = 0.0;
+  /// Platen strain of the elastic packings' tests, which carry the full tests' E and nu to
+  /// elastic_packings a side [-]: 40 % of the fit's own sigma_c / E (its full runs'), so that
+  /// their window spans the full test's E window even where the achieved sigma_c is far from
+  /// the target's. Set by the fit and kept in PARAMS.yaml; 0 (files before stop 45): the
+  /// search's elastic_strain.
+  double elastic_packing_strain = 0.0;
   /// Confining stress of the verification's triaxial test [Pa]; 0: none. With a triaxial
   /// target, each verification packing also runs as a prism (the UCS cylinder's diameter as
   /// width, its height) confined at this stress (TriaxialTarget).
@@ -110,6 +116,10 @@ enum class ProbeKind {
   kStrength,  ///< UCS and Brazilian to just past the peak: all four properties
   kVerify,    ///< the full tests with the final parameters, as a user would run them
 };
+
+/// `s` with elastic_strain set to elastic_packing_strain, where that is set: the setup of the
+/// elastic packings' tests.
+CalibrationSetup elastic_packing_setup(const CalibrationSetup& s);
 
 /// The dimensionless loading rate of the runs of one kind [-].
 inline double rate_for(const CalibrationSetup& s, ProbeKind kind) {

@@ -201,6 +201,9 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
     << YAML::Comment("when the platen speed is set: docs/laboratory.md, \"Loading control\"");
   y << YAML::Key << "elastic_rate" << YAML::Value << s.elastic_rate
     << YAML::Comment("dimensionless rate of the elastic-only probes");
+  if (c.elastic_packing_strain > 0.0)
+    y << YAML::Key << "elastic_packing_strain" << YAML::Value << c.elastic_packing_strain
+      << YAML::Comment("platen strain of the elastic packings' tests, 0.4 x the fit's sigma_c/E");
   y << YAML::EndMap;
   y << YAML::Key << "time_step" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "safety" << YAML::Value << s.time_step_safety << YAML::EndMap;
@@ -388,12 +391,15 @@ ParamsFile read_params(const io::ConfigNode& root) {
   root.section("time_step").allow_keys({"safety"});
   const io::ConfigNode l = root.section("loading");
   l.allow_keys({"dimensionless_rate", "ucs_strain_rate", "brazilian_strain_rate", "approach_factor",
-                "control", "elastic_rate"});
+                "control", "elastic_rate", "elastic_packing_strain"});
   s.dimensionless_rate =
       l.number("dimensionless_rate", Range::open(0.0, 1.0), s.dimensionless_rate);
   s.approach_factor = l.number("approach_factor", Range::closed(1.0, 100.0), s.approach_factor);
   s.control = read_loading_control(l, LoadingControl::kOutputSamples);
   s.elastic_rate = l.number("elastic_rate", Range::open(0.0, 1.0), s.elastic_rate);
+  // Absent before stop 45: those files' elastic packings ran at the search's strain.
+  if (l.has("elastic_packing_strain"))
+    s.elastic_packing_strain = l.number("elastic_packing_strain", Range::open(0.0, 0.5));
   s.time_step_safety =
       root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
   if (!root.has("target")) root.fail("target", "is missing");

@@ -58,7 +58,8 @@ TEST(ElasticPackings, CarryIsTheRatioEstimateOnTheSharedPackings) {
 // fixed, one strength round) with E and ν on four packings a side. The fit's k_n comes from
 // the carried E, so the carried fitting mean is the target exactly; the verification's first
 // carried value is its full test's own E; its mean is the ratio estimate over elastic-only
-// tests that a separate run reproduces; PARAMS.yaml keeps all of it and reads back.
+// tests that a separate run reproduces at the strain the fit chose from its own sigma_c / E;
+// PARAMS.yaml keeps all of it and reads back.
 TEST(ElasticPackings, CalibrationFitsAndVerifiesEOnTheElasticPackings) {
   CalibrationOptions options;
   CalibrationSetup& s = options.setup;
@@ -89,8 +90,19 @@ TEST(ElasticPackings, CalibrationFitsAndVerifiesEOnTheElasticPackings) {
   EXPECT_NEAR(out.fitted.E.mean / target.E, 1.0, 1e-9);
   EXPECT_EQ(out.fitted.sigma_c.n, 1);  // the strengths stay on the full runs
 
+  // The elastic packings strain to 40 % of the fit's own sigma_c / E, from its final probe.
+  const ProbeRecord* last = nullptr;
+  for (const auto& p : out.probes)
+    if (p.kind == ProbeKind::kStrength) last = &p;
+  ASSERT_NE(last, nullptr);
+  EXPECT_NEAR(out.elastic_packing_strain /
+                  (0.4 * last->mean.compressive / last->mean.modulus * last->stretch),
+              1.0, 1e-12);
+  EXPECT_NE(out.elastic_packing_strain, elastic_strain_for(target));
+
   CalibrationSetup measured = s;
   measured.elastic_strain = elastic_strain_for(target);
+  measured.elastic_packing_strain = out.elastic_packing_strain;
   const Achieved full = verify(measured, out.micro, {8}, journal, nullptr, nullptr, {});
   ASSERT_EQ(out.verified.E.n, 4);
   EXPECT_NEAR(out.verified.E.values[0] / full.E.mean, 1.0, 1e-12);
@@ -99,7 +111,8 @@ TEST(ElasticPackings, CalibrationFitsAndVerifiesEOnTheElasticPackings) {
   std::vector<double> elastic;
   for (auto seed : out.verified.elastic.seeds)
     elastic.push_back(
-        run_probe(measured, out.micro, seed, ProbeKind::kElastic, journal).response.modulus *
+        run_probe(elastic_packing_setup(measured), out.micro, seed, ProbeKind::kElastic, journal)
+            .response.modulus *
         out.micro.k_n / s.radius);
   const double elastic_mean = (elastic[0] + elastic[1] + elastic[2] + elastic[3]) / 4;
   EXPECT_NEAR(out.verified.E.mean / (full.E.mean * elastic_mean / elastic[0]), 1.0, 1e-12);
@@ -117,6 +130,7 @@ TEST(ElasticPackings, CalibrationFitsAndVerifiesEOnTheElasticPackings) {
   write_params(path, target, options, out, {"target.yaml", "rockdem calibrate", 1, 1.0});
   const ParamsFile back = read_params(rockdem::io::ConfigNode::load_file(path));
   EXPECT_EQ(back.setup.elastic_packings, 4);
+  EXPECT_EQ(back.setup.elastic_packing_strain, out.elastic_packing_strain);
   EXPECT_EQ(back.fit_elastic_seeds, out.fitted.elastic.seeds);
   EXPECT_EQ(back.verified.elastic.seeds, out.verified.elastic.seeds);
   ASSERT_EQ(back.verified.E.n, 4);
