@@ -68,6 +68,7 @@
 - {kind: params, file: params/missing_target.yaml, expect: "'target': is missing"}
 - {kind: params, file: params/truncated.yaml, expect: ""}
 - {kind: params, file: params/seed_list_bad.yaml, expect: "'verification.seeds'"}
+- {kind: params, file: params/elastic_packing_strain_too_large.yaml, expect: "'loading.elastic_packing_strain'"}
 - {kind: cut, file: cut/unknown_tool_key.yaml, expect: "did you mean 'cone_angle'"}
 - {kind: cut, file: cut/bad_motion.yaml, expect: "'zigzag' is not one of"}
 - {kind: cut, file: cut/negative_depth.yaml, expect: "'motion.depth'"}
