@@ -6,7 +6,11 @@ usage: scripts/paired-ensembles.py BASE.csv BASE_VARIANT OTHER.csv OTHER_VARIANT
 Pairs the two variants' cuts on the packings both have, and prints for the mean cutting and
 normal forces: each variant's mean +- standard error, the paired change (each packing's
 ratio, then the average, +- its standard error and per-packing scatter), the ratio of the
-means and the correlation over the packings. docs/cutting.md, "Stop 28", was made with
+means +- its standard error (both means' errors and their correlation) and the correlation
+over the packings. Where both files have the disc's pass-1 columns (first_cutting_N,
+first_normal_N), the same for pass 1 and for the two passes' mean per packing (the passes do
+not interact at the disc case's 60 mm spacing: docs/cutting.md, "Stop 42"). docs/cutting.md,
+"Stop 28", was made with
   scripts/paired-ensembles.py data/benchmark/cutting_ensemble_boundary150.csv nosleep \\
       data/benchmark/cutting_ensemble_absorbing150.csv absorbing
 """
@@ -27,6 +31,38 @@ def mean_sd(x):
     return m, sd, sd / math.sqrt(len(x))
 
 
+def forces(passes):
+    """(columns averaged per packing, label) of each force to compare."""
+    last = [(("cutting_N",), "cutting"), (("normal_N",), "normal")]
+    if not passes:
+        return last
+    return [
+        (("cutting_N",), "cutting, last pass"),
+        (("normal_N",), "normal, last pass"),
+        (("first_cutting_N",), "cutting, pass 1"),
+        (("first_normal_N",), "normal, pass 1"),
+        (("cutting_N", "first_cutting_N"), "cutting, both passes"),
+        (("normal_N", "first_normal_N"), "normal, both passes"),
+    ]
+
+
+def value(row, columns):
+    return sum(float(row[c]) for c in columns) / len(columns)
+
+
+def comparison(b, o, base_name, other_name):
+    mb, sb, eb = mean_sd(b)
+    mo, so, eo = mean_sd(o)
+    mr, sr, er = mean_sd([y / x - 1.0 for x, y in zip(b, o)])
+    corr = sum((x - mb) * (y - mo) for x, y in zip(b, o)) / ((len(b) - 1) * sb * so)
+    # The ratio of the means to first order: both relative errors, less their covariance.
+    ratio_error = math.sqrt((eb / mb) ** 2 + (eo / mo) ** 2 - 2 * corr * (eb / mb) * (eo / mo))
+    return (f"{base_name} {mb / 1e3:.2f} +- {eb / 1e3:.2f} kN, {other_name} "
+            f"{mo / 1e3:.2f} +- {eo / 1e3:.2f} kN; paired {100 * mr:+.1f} +- {100 * er:.1f} % "
+            f"(per packing {100 * sr:.1f} %), ratio of means {100 * (mo / mb - 1):+.1f} +- "
+            f"{100 * ratio_error:.1f} %, correlation {corr:.2f}")
+
+
 def main(argv):
     if len(argv) != 5:
         sys.exit(__doc__)
@@ -35,17 +71,12 @@ def main(argv):
     if len(seeds) < 2:
         sys.exit("paired-ensembles: fewer than two packings in common")
     print(f"{argv[4]} against {argv[2]}: {len(seeds)} packings, {seeds[0]}-{seeds[-1]}")
-    for column, name in (("cutting_N", "cutting"), ("normal_N", "normal")):
-        b = [float(base[s][column]) for s in seeds]
-        o = [float(other[s][column]) for s in seeds]
-        mb, sb, eb = mean_sd(b)
-        mo, so, eo = mean_sd(o)
-        mr, sr, er = mean_sd([y / x - 1.0 for x, y in zip(b, o)])
-        corr = sum((x - mb) * (y - mo) for x, y in zip(b, o)) / ((len(b) - 1) * sb * so)
-        print(f"  {name}: {argv[2]} {mb / 1e3:.2f} +- {eb / 1e3:.2f} kN, {argv[4]} "
-              f"{mo / 1e3:.2f} +- {eo / 1e3:.2f} kN; paired {100 * mr:+.1f} +- {100 * er:.1f} % "
-              f"(per packing {100 * sr:.1f} %), ratio of means {100 * (mo / mb - 1):+.1f} %, "
-              f"correlation {corr:.2f}")
+    paired_rows = [base[s] for s in seeds] + [other[s] for s in seeds]
+    passes = all(r.get("first_cutting_N") for r in paired_rows)
+    for columns, name in forces(passes):
+        b = [value(base[s], columns) for s in seeds]
+        o = [value(other[s], columns) for s in seeds]
+        print(f"  {name}: " + comparison(b, o, argv[2], argv[4]))
     walls = [float(other[s]["wall_s"]) for s in seeds]
     print(f"  {argv[4]} wall per cut: {min(walls):.0f}-{max(walls):.0f} s, "
           f"mean {sum(walls) / len(walls):.0f} s")
