@@ -239,7 +239,13 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
     << YAML::Key << "residual_stress" << YAML::Value << r.residual_stress
     << YAML::Comment("Pa, if the overlaps were unbonded; bonds are stress-free as made")
     << YAML::Key << "generation_seconds" << YAML::Value << r.packing.generation_seconds << YAML::Key
-    << "from_cache" << YAML::Value << r.packing.from_cache << YAML::EndMap;
+    << "from_cache" << YAML::Value << r.packing.from_cache;
+  if (r.packing.bulk_spheres > 0)
+    y << YAML::Key << "bulk_coordination" << YAML::Value << r.packing.bulk_coordination
+      << YAML::Comment("neighbours per sphere within 0.1 x their mean radius, over the " +
+                       std::to_string(r.packing.bulk_spheres) +
+                       " spheres 5 mean radii or more from the walls");
+  y << YAML::EndMap;
   y << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "local"
     << YAML::Value << config.kernel.local_damping << YAML::Key << "viscous" << YAML::Value
     << config.kernel.viscous_damping << YAML::EndMap;

@@ -32,6 +32,8 @@ struct Container {
   void confine(Vec3& x, double r) const;
   /// Uniform point inside, keeping a margin r from the boundary; u in [0,1)^3.
   Vec3 point_inside(const Vec3& u, double r) const;
+  /// Distance from a point inside to the nearest wall (flats included); negative outside.
+  double wall_distance(const Vec3& x) const;
   Container scaled(double factor) const;
 };
 
@@ -42,9 +44,17 @@ struct Packing {
 };
 
 struct PackingReport {
-  double porosity = 0.0;            ///< 1 - sphere volume / container volume [-]
-  double mean_overlap = 0.0;        ///< mean overlap of touching pairs / mean radius [-]
-  double max_overlap = 0.0;         ///< largest overlap / mean radius [-]
+  double porosity = 0.0;      ///< 1 - sphere volume / container volume [-]
+  double mean_overlap = 0.0;  ///< mean overlap of touching pairs / mean radius [-]
+  double max_overlap = 0.0;   ///< largest overlap / mean radius [-]
+  /// Neighbours per sphere within kCoordinationGap x their mean radius of touching [-].
+  double coordination = 0.0;
+  /// The same over the bulk: spheres at least kBulkSkin mean radii from every wall [-]. The
+  /// walls loosen the layers next to them, and a packing's sphere count is set by its solid
+  /// fraction walls included, so a small container's bulk is denser (docs/calibration.md,
+  /// "The bulk of a packing").
+  double bulk_coordination = 0.0;
+  int bulk_spheres = 0;             ///< spheres in that bulk
   double generation_seconds = 0.0;  ///< wall time to generate (0 if read from cache) [s]
   int relaxation_sweeps = 0;
   bool from_cache = false;
@@ -74,9 +84,18 @@ Packing read_packing_text(const std::string& path);
 /// The same rows from memory; `path` only names the source in messages.
 Packing parse_packing_text(const std::string& text, const std::string& path);
 
-/// Overlap statistics and porosity of a packing in its container.
+/// Gap that counts a pair as neighbours in PackingReport::coordination, as a fraction of the
+/// pair's mean radius: the default bond gap [-].
+inline constexpr double kCoordinationGap = 0.1;
+/// Distance from the walls beyond which a sphere's centre is in the bulk [mean radii].
+inline constexpr double kBulkSkin = 5.0;
+
+/// Overlap statistics, porosity and coordination of a packing in its container.
 void measure_packing(const Packing& p, const Container& c, double mean_radius,
                      PackingReport* report);
+/// Only the coordination fields of the report (a cached packing keeps the rest).
+void measure_coordination(const Packing& p, const Container& c, double mean_radius,
+                          PackingReport* report);
 
 /// Dimensionless random packing from the on-disk cache (HDF5), generating and storing it on a
 /// miss. The key covers everything that defines the packing.

@@ -73,6 +73,19 @@ void Container::confine(Vec3& x, double r) const {
   }
 }
 
+double Container::wall_distance(const Vec3& x) const {
+  double d = std::min(x[2], height - x[2]);
+  if (shape == Shape::kCylinder || shape == Shape::kDisc) {
+    d = std::min(d, 0.5 * diameter - std::hypot(x[0], x[1]));
+    if (shape == Shape::kDisc && flat_angle > 0.0)
+      d = std::min(d, flat_half_height() - std::abs(x[1]));
+  } else {
+    const double wy = shape == Shape::kPrism ? width : thickness;
+    d = std::min({d, 0.5 * width - std::abs(x[0]), 0.5 * wy - std::abs(x[1])});
+  }
+  return d;
+}
+
 Vec3 Container::point_inside(const Vec3& u, double r) const {
   Vec3 x;
   x[2] = r + u[2] * (height - 2.0 * r);
@@ -220,6 +233,32 @@ Packing generate_random_packing(const Container& c, const RandomPackingOptions& 
   return p;
 }
 
+void measure_coordination(const Packing& p, const Container& c, double mean_radius,
+                          PackingReport* report) {
+  if (p.size() == 0) return;
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  std::vector<int> neighbours(p.size(), 0);
+  for (auto [i, j] : kernel::close_pairs(p.position, p.radius, kCoordinationGap * r_max)) {
+    const double mean_r = 0.5 * (p.radius[i] + p.radius[j]);
+    const double gap = (p.position[j] - p.position[i]).norm() - 2.0 * mean_r;
+    if (gap < kCoordinationGap * mean_r) {
+      ++neighbours[i];
+      ++neighbours[j];
+    }
+  }
+  long all = 0, bulk = 0;
+  int in_bulk = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    all += neighbours[i];
+    if (c.wall_distance(p.position[i]) < kBulkSkin * mean_radius) continue;
+    bulk += neighbours[i];
+    ++in_bulk;
+  }
+  report->coordination = static_cast<double>(all) / static_cast<double>(p.size());
+  report->bulk_coordination = in_bulk ? static_cast<double>(bulk) / in_bulk : 0.0;
+  report->bulk_spheres = in_bulk;
+}
+
 void measure_packing(const Packing& p, const Container& c, double mean_radius,
                      PackingReport* report) {
   double solid = 0.0, overlap_sum = 0.0, overlap_max = 0.0;
@@ -234,6 +273,7 @@ void measure_packing(const Packing& p, const Container& c, double mean_radius,
   report->porosity = 1.0 - solid / c.volume();
   report->mean_overlap = touching ? overlap_sum / touching / mean_radius : 0.0;
   report->max_overlap = overlap_max / mean_radius;
+  measure_coordination(p, c, mean_radius, report);
 }
 
 }  // namespace rockdem::calibrate

@@ -174,6 +174,7 @@ Specimen build_specimen(const SpecimenConfig& c, const std::string& config_file)
   for (auto& r : unit.radius) r *= c.radius;
   s.packing = std::move(unit);
   s.container = c.container;
+  measure_coordination(s.packing, s.container, c.radius, &s.report);
   switch (c.order) {
     case ParticleOrder::kCellSlabs:
       sort_spatially(s.packing);

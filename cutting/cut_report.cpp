@@ -270,9 +270,10 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << YAML::Value << r.fixed << YAML::Key << "anchored" << YAML::Value << r.anchored << YAML::Key
     << "held_layer" << YAML::Value << r.held_layer << YAML::Key << "bottom_layer" << YAML::Value
     << r.bottom_layer << YAML::Key << "mean_radius" << YAML::Value << r.mean_radius << YAML::Key
-    << "solid_fraction" << YAML::Value << r.solid_fraction << YAML::Key << "size" << YAML::Value
-    << YAML::Flow << YAML::BeginSeq << c.block.length << c.block.width << c.block.height
-    << YAML::EndSeq << YAML::EndMap;
+    << "solid_fraction" << YAML::Value << r.solid_fraction << YAML::Key << "bulk_coordination"
+    << YAML::Value << r.bulk_coordination << YAML::Key << "size" << YAML::Value << YAML::Flow
+    << YAML::BeginSeq << c.block.length << c.block.width << c.block.height << YAML::EndSeq
+    << YAML::EndMap;
   const auto& m = c.rock.material;
   y << YAML::Key << "material" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "k_n"
     << YAML::Value << m.k_n << YAML::Key << "k_T" << YAML::Value << m.k_T << YAML::Key << "R_n"

@@ -262,6 +262,7 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   r.tool_facets = static_cast<int>(sim.tool(scene.tool).mesh.facet_count());
   r.mean_radius = scene.mean_radius;
   r.solid_fraction = scene.solid_fraction;
+  r.bulk_coordination = scene.block.report.bulk_coordination;
   r.held_layer = scene.held_layer;
   r.bottom_layer = scene.bottom_layer;
   const std::vector<unsigned char> held = scene.boundary_layers;  // what chips detach from

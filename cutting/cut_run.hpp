@@ -51,6 +51,7 @@ struct CutResult {
   int anchored = 0;    ///< spheres of the absorbing boundary
   int slit_pairs = 0;  ///< of `bonds` (pairs installed), those installed slit
   double mean_radius = 0, solid_fraction = 0;
+  double bulk_coordination = 0;             ///< of the block packing (calibrate::PackingReport) [-]
   double held_layer = 0, bottom_layer = 0;  ///< held side/far-end and bottom layers [m]
   int tensile = 0, shear = 0, escaped = 0;
   int swept = 0;  ///< chip and debris spheres swept away between passes

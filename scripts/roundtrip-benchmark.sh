@@ -6,6 +6,7 @@
 # Since stop 43 the truth, the fit and the verification use PACKINGS packings each (default 8:
 # seeds 1-8, verification and truth 1001-1008): with the default three the verification
 # cannot resolve the 3 % tolerance on sigma_c (docs/calibration.md, "Verification noise").
+# Ends with scripts/roundtrip-paired.py: the recovery paired packing by packing (stop 46).
 # usage: [PACKINGS=N] scripts/roundtrip-benchmark.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [THREADS]
 set -euo pipefail
 rockdem=${1:-build/rockdem}
@@ -31,3 +32,6 @@ verification_seeds: [$verify_seeds]
 YAML
 cat "$out/target.yaml"
 "$rockdem" calibrate "$out/target.yaml" -o "$out/params.yaml" --threads "$threads"
+# The recovery packing by packing: the verification packings are the truth's, so the paired
+# change from the picked to the recovered rock cancels each packing's draw.
+python3 "$root/scripts/roundtrip-paired.py" "$out/truth.yaml" "$out/params.yaml"

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -168,6 +169,58 @@ TEST(Packing, SimpleCubicFillsThePrism) {
   const Packing p = generate_simple_cubic(c, 1.0, &fitted);
   EXPECT_EQ(p.size(), 5u * 5u * 10u);
   EXPECT_DOUBLE_EQ(fitted.height, 20.0);
+}
+
+// Each sphere of an n x n x n simple-cubic lattice touches its 6 axial neighbours, less those
+// missing at the faces: 6 (n - 1) / n per sphere over the lattice; the diagonal ones are
+// 2 (sqrt 2 - 1) r away, beyond the coordination gap. The (n - 4)^3 spheres at least 5 radii
+// from every face have all six.
+TEST(Packing, CoordinationOfASimpleCubicLatticeIsSixInTheBulk) {
+  Container c;
+  c.shape = Shape::kPrism;
+  c.width = 20.0;
+  c.height = 20.0;
+  Container fitted;
+  const Packing p = generate_simple_cubic(c, 1.0, &fitted);
+  ASSERT_EQ(p.size(), 1000u);
+  PackingReport report;
+  measure_packing(p, fitted, 1.0, &report);
+  EXPECT_NEAR(report.coordination, 6.0 * 9.0 / 10.0, 1e-12);
+  EXPECT_EQ(report.bulk_spheres, 6 * 6 * 6);
+  EXPECT_NEAR(report.bulk_coordination, 6.0, 1e-12);
+}
+
+TEST(Packing, WallDistanceOfEachShape) {
+  Container cyl = cylinder(10.0);  // radius 5, height 20
+  EXPECT_DOUBLE_EQ(cyl.wall_distance(Vec3(0, 0, 10)), 5.0);
+  EXPECT_DOUBLE_EQ(cyl.wall_distance(Vec3(3, 0, 10)), 2.0);
+  EXPECT_DOUBLE_EQ(cyl.wall_distance(Vec3(0, 0, 1.5)), 1.5);
+  Container disc = cyl;
+  disc.shape = Shape::kDisc;
+  disc.flat_angle = 2.0 * std::acos(0.6);  // flats at |y| = 3
+  EXPECT_NEAR(disc.wall_distance(Vec3(0, 2, 10)), 1.0, 1e-12);
+  EXPECT_NEAR(disc.wall_distance(Vec3(4, 0, 10)), 1.0, 1e-12);
+  Container box;
+  box.shape = Shape::kBox;
+  box.width = 8.0;
+  box.thickness = 4.0;
+  box.height = 30.0;
+  EXPECT_DOUBLE_EQ(box.wall_distance(Vec3(0, 0, 15)), 2.0);
+  EXPECT_DOUBLE_EQ(box.wall_distance(Vec3(3.5, 0, 15)), 0.5);
+  EXPECT_LT(box.wall_distance(Vec3(0, 3, 15)), 0.0);
+}
+
+// The layers next to a wall are looser than the bulk, which the bulk measure leaves out.
+TEST(Packing, RandomPackingsBulkIsBetterConnectedThanItsWallLayers) {
+  RandomPackingOptions o;
+  o.seed = 3;
+  const Container c = cylinder(28.0);
+  PackingReport report;
+  const Packing p = generate_random_packing(c, o, &report);
+  EXPECT_GT(report.bulk_spheres, 1000);
+  EXPECT_GT(report.bulk_coordination, report.coordination + 0.3);
+  EXPECT_GT(report.coordination, 5.0);
+  EXPECT_LT(report.bulk_coordination, 10.0);
 }
 
 TEST(Packing, ImportsYadeTextExport) {
