@@ -75,7 +75,7 @@ RockConfig read_rock(const ConfigNode& root) {
 
 BlockConfig read_block(const ConfigNode& b, double radius) {
   b.allow_keys({"length", "width", "height", "seed", "fixed_layer", "hold_sides", "bottom_layer",
-                "boundary"});
+                "boundary", "solid_fraction"});
   BlockConfig c;
   c.length = b.quantity("length", dim::kLength, Range::positive());
   c.width = b.quantity("width", dim::kLength, Range::positive());
@@ -91,6 +91,7 @@ BlockConfig read_block(const ConfigNode& b, double radius) {
   c.hold_sides = b.flag("hold_sides", true);
   if (b.has("bottom_layer"))
     c.bottom_layer = b.quantity("bottom_layer", dim::kLength, Range::positive());
+  c.solid_fraction = b.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
   c.boundary = b.text("boundary", {"held", "absorbing"}, "held") == "held"
                    ? BlockBoundary::kHeld
                    : BlockBoundary::kAbsorbing;
@@ -247,6 +248,7 @@ calibrate::SpecimenConfig block_specimen_config(const CutConfig& c) {
   s.seed = c.block.seed;
   s.bond_gap = c.rock.bond_gap;
   s.slit_fraction = c.rock.slit_fraction;
+  s.solid_fraction = c.block.solid_fraction;
   return s;
 }
 

@@ -54,6 +54,10 @@ struct BlockConfig {
   /// compared on identical rock above them (docs/cutting.md, "Stop 24").
   double bottom_layer = 0;
   BlockBoundary boundary = BlockBoundary::kHeld;  ///< what the layers do
+  /// Solid fraction of the block's random packing, walls included, [0.3, 0.66] [-]. The bulk
+  /// of a thinner block is denser at the same value (docs/laboratory.md, "The bulk of a
+  /// packing"); a taller block matches a thinner one's bulk at a higher value.
+  double solid_fraction = 0.61;
   /// The held bottom's thickness given the other layers' thickness `layer` [m].
   double bottom_thickness(double layer) const { return bottom_layer > 0.0 ? bottom_layer : layer; }
 };

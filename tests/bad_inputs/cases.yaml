@@ -72,6 +72,7 @@
 - {kind: cut, file: cut/unknown_tool_key.yaml, expect: "did you mean 'cone_angle'"}
 - {kind: cut, file: cut/bad_motion.yaml, expect: "'zigzag' is not one of"}
 - {kind: cut, file: cut/negative_depth.yaml, expect: "'motion.depth'"}
+- {kind: cut, file: cut/solid_fraction_too_large.yaml, expect: "'block.solid_fraction'"}
 - {kind: cut, file: cut/both_rock_sources.yaml, expect: "give exactly one of"}
 - {kind: cut, file: cut/params_not_found.yaml, expect: "not found"}
 - {kind: cut, file: cut/stl_not_found.yaml, expect: "not found"}
