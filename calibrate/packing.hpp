@@ -51,7 +51,7 @@ struct PackingReport {
   double coordination = 0.0;
   /// The same over the bulk: spheres at least kBulkSkin mean radii from every wall [-]. The
   /// walls loosen the layers next to them, and a packing's sphere count is set by its solid
-  /// fraction walls included, so a small container's bulk is denser (docs/calibration.md,
+  /// fraction walls included, so a small container's bulk is denser (docs/laboratory.md,
   /// "The bulk of a packing").
   double bulk_coordination = 0.0;
   int bulk_spheres = 0;             ///< spheres in that bulk

@@ -26,6 +26,13 @@ Container cylinder(double d) {
   c.height = 2 * d;
   return c;
 }
+Container prism(double width, double height) {
+  Container c;
+  c.shape = Shape::kPrism;
+  c.width = width;
+  c.height = height;
+  return c;
+}
 }  // namespace
 
 TEST(Packing, RandomCylinderIsDenseAndIsotropic) {
@@ -161,12 +168,8 @@ TEST(Packing, DamagedCacheFilesAreRegeneratedNotTrusted) {
 }
 
 TEST(Packing, SimpleCubicFillsThePrism) {
-  Container c;
-  c.shape = Shape::kPrism;
-  c.width = 10.0;
-  c.height = 21.0;
   Container fitted;
-  const Packing p = generate_simple_cubic(c, 1.0, &fitted);
+  const Packing p = generate_simple_cubic(prism(10.0, 21.0), 1.0, &fitted);
   EXPECT_EQ(p.size(), 5u * 5u * 10u);
   EXPECT_DOUBLE_EQ(fitted.height, 20.0);
 }
@@ -176,12 +179,8 @@ TEST(Packing, SimpleCubicFillsThePrism) {
 // 2 (sqrt 2 - 1) r away, beyond the coordination gap. The (n - 4)^3 spheres at least 5 radii
 // from every face have all six.
 TEST(Packing, CoordinationOfASimpleCubicLatticeIsSixInTheBulk) {
-  Container c;
-  c.shape = Shape::kPrism;
-  c.width = 20.0;
-  c.height = 20.0;
   Container fitted;
-  const Packing p = generate_simple_cubic(c, 1.0, &fitted);
+  const Packing p = generate_simple_cubic(prism(20.0, 20.0), 1.0, &fitted);
   ASSERT_EQ(p.size(), 1000u);
   PackingReport report;
   measure_packing(p, fitted, 1.0, &report);
