@@ -50,9 +50,11 @@ add_library(rockdem_kernel STATIC
   kernel/particles.cpp
   kernel/neighbor_list.cpp
   kernel/time_step.cpp
+  kernel/time_step_spectral.cpp
   kernel/simulation_options.cpp
   kernel/simulation.cpp
   kernel/simulation_anchors.cpp
+  kernel/simulation_time_step.cpp
   kernel/simulation_state.cpp
   kernel/tool_mesh.cpp
   kernel/tool_shapes.cpp
@@ -162,6 +164,7 @@ add_executable(rockdem_tests
   tests/test_bond_lanes.cpp
   tests/test_contact_lanes.cpp
   tests/test_time_step.cpp
+  tests/test_time_step_spectral.cpp
   tests/test_lattice.cpp
   tests/test_triaxial.cpp
   tests/test_packing.cpp

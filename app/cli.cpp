@@ -80,8 +80,9 @@ std::string usage(const std::string& command) {
   if (command == "stability")
     return "usage: rockdem stability [-o RESULT.csv]\n"
            "Stability stress test (docs/performance.md): a small bonded cylinder under load with\n"
-           "the time step at 0.1-1.5 x the critical-step estimate, k_T/k_n 0.01-1, radius ratios\n"
-           "1.5 and 5, with and without local damping; fast platen impacts (1-1000 m/s); and\n"
+           "the time step at 0.1-3 x the critical-step estimate (the element bound and the\n"
+           "spectral estimate), k_T/k_n 0.01-1, radius ratios 1.5 and 5, with and without local\n"
+           "damping; fast platen impacts (1-1000 m/s); and\n"
            "unbonded packings with 1-20 % initial overlaps. Prints and writes (default\n"
            "results/stability.csv) whether each run stayed stable, its energy-balance error and\n"
            "the kernel's message if it stopped the run.\n"

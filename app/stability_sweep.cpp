@@ -20,6 +20,7 @@ namespace {
 struct Case {
   std::string family;  // "time_step", "impact", "overlap"
   double factor = 0.9, kt_ratio = 0.4, radius_ratio = 1.5, damping = 0.7;
+  kernel::TimeStepEstimate estimate = kernel::TimeStepEstimate::kElement;
   double speed = 0.0;    // impact: platen speed [m/s]
   double overlap = 0.0;  // overlap: radii inflated by this fraction, no bonds [-]
 };
@@ -44,6 +45,7 @@ calibrate::LabConfig small_cylinder(const Case& k) {
   auto c = calibrate::read_lab_config(io::ConfigNode(YAML::Load(y.str()), "<stability>", ""),
                                       calibrate::LabTest::kUcs);
   c.kernel.time_step_safety = k.factor;  // beyond the config's (0, 2]: this is the study
+  c.kernel.estimate = k.estimate;
   return c;
 }
 
@@ -99,11 +101,13 @@ Outcome run_overlapping(const Case& k) {
 
 std::vector<Case> plan() {
   std::vector<Case> cases;
-  for (double damping : {0.0, 0.7})
-    for (double kt : {0.01, 0.1, 1.0})
-      for (double rr : {1.5, 5.0})
-        for (double f : {0.1, 0.5, 0.9, 1.0, 1.25, 1.5, 2.0, 3.0})
-          cases.push_back({"time_step", f, kt, rr, damping});
+  using kernel::TimeStepEstimate;
+  for (auto estimate : {TimeStepEstimate::kElement, TimeStepEstimate::kSpectral})
+    for (double damping : {0.0, 0.7})
+      for (double kt : {0.01, 0.1, 1.0})
+        for (double rr : {1.5, 5.0})
+          for (double f : {0.1, 0.5, 0.9, 0.95, 1.0, 1.05, 1.1, 1.25, 1.5, 2.0, 3.0})
+            cases.push_back({"time_step", f, kt, rr, damping, estimate});
   for (double speed : {1.0, 10.0, 100.0, 1000.0}) {
     Case k{"impact"};
     k.speed = speed;
@@ -127,19 +131,21 @@ std::string csv_field(std::string text) {
 
 int run_stability_sweep(const CommandLine& cl) {
   std::ostringstream csv;
-  csv << "family,factor,kt_ratio,radius_ratio,damping,speed,overlap,stable,steps,dt,dt_critical,"
+  csv << "family,estimate,factor,kt_ratio,radius_ratio,damping,speed,overlap,stable,steps,dt,dt_"
+         "critical,"
          "balance_error,stopped_by\n";
-  std::printf("%-9s %6s %6s %5s %5s %7s %7s %6s %9s  %s\n", "family", "dt/est", "kT/kn", "r1:r2",
-              "alpha", "speed", "overlap", "stable", "energy", "stopped by");
+  std::printf("%-9s %-8s %6s %6s %5s %5s %7s %7s %6s %9s  %s\n", "family", "estimate", "dt/est",
+              "kT/kn", "r1:r2", "alpha", "speed", "overlap", "stable", "energy", "stopped by");
   for (const auto& k : plan()) {
     const Outcome o = k.family == "overlap" ? run_overlapping(k) : run_loaded(k);
-    csv << k.family << ',' << k.factor << ',' << k.kt_ratio << ',' << k.radius_ratio << ','
-        << k.damping << ',' << k.speed << ',' << k.overlap << ',' << (o.stable ? 1 : 0) << ','
-        << o.steps << ',' << o.dt << ',' << o.dt_critical << ',' << o.balance_error << ','
-        << csv_field(o.stopped) << '\n';
-    std::printf("%-9s %6.2f %6.2f %5.1f %5.1f %7.0f %7.2f %6s %9.2e  %.90s\n", k.family.c_str(),
-                k.factor, k.kt_ratio, k.radius_ratio, k.damping, k.speed, k.overlap,
-                o.stable ? "yes" : "NO", o.balance_error, o.stopped.c_str());
+    const char* estimate = kernel::time_step_estimate_name(k.estimate);
+    csv << k.family << ',' << estimate << ',' << k.factor << ',' << k.kt_ratio << ','
+        << k.radius_ratio << ',' << k.damping << ',' << k.speed << ',' << k.overlap << ','
+        << (o.stable ? 1 : 0) << ',' << o.steps << ',' << o.dt << ',' << o.dt_critical << ','
+        << o.balance_error << ',' << csv_field(o.stopped) << '\n';
+    std::printf("%-9s %-8s %6.2f %6.2f %5.1f %5.1f %7.0f %7.2f %6s %9.2e  %.90s\n",
+                k.family.c_str(), estimate, k.factor, k.kt_ratio, k.radius_ratio, k.damping,
+                k.speed, k.overlap, o.stable ? "yes" : "NO", o.balance_error, o.stopped.c_str());
     std::fflush(stdout);
   }
   const std::string out = cl.output.empty() ? "results/stability.csv" : cl.output;

@@ -866,6 +866,7 @@ CalibrationOptions options_for(const CalibrationTarget& t) {
   s.discs_per_packing = t.discs_per_packing;
   s.elastic_packings = t.elastic_packings;
   if (t.dimensionless_rate > 0) s.dimensionless_rate = t.dimensionless_rate;
+  s.time_step_estimate = t.time_step_estimate;
   s.confining_stress = t.triaxial.sigma_3;
   o.fit_seeds = t.seeds;
   o.screening_packings = t.screening_packings;

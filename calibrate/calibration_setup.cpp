@@ -61,6 +61,7 @@ LabConfig lab_config_for(const CalibrationSetup& s, const MicroParameters& m, st
   }
   n["damping"]["local"] = s.local_damping;
   n["time_step"]["safety"] = s.time_step_safety;
+  n["time_step"]["estimate"] = kernel::time_step_estimate_name(s.time_step_estimate);
   n["output"]["snapshot"] = false;
   n["output"]["plot"] = false;
   n["output"]["samples"] = 1000;

@@ -38,6 +38,10 @@ struct CalibrationSetup {
   int elastic_packings = 0;
   double local_damping = 0.7;  ///< Cundall local damping [-]
   double time_step_safety = 0.9;
+  /// How the runs estimate the critical step. New calibrations use the Lanczos estimate of
+  /// omega_max (1.6-1.7x the element bound's step on the calibration's specimens); a
+  /// PARAMS.yaml without time_step.estimate was made, and is verified, with kElement.
+  kernel::TimeStepEstimate time_step_estimate = kernel::TimeStepEstimate::kSpectral;
   /// Loading rate in dimensionless form, eps_dot H sqrt(rho r / k_n) / (R_n / (k_n r)) [-]:
   /// the platen speed against the sound speed of the lattice, per bond breaking stretch.
   /// Held fixed, a test with other k_n, R_n or density is the same motion with displacements

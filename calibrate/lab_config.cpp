@@ -70,6 +70,12 @@ LoadingControl read_loading_control(const ConfigNode& loading, LoadingControl fa
              : LoadingControl::kOutputSamples;
 }
 
+kernel::TimeStepEstimate read_time_step_estimate(const ConfigNode& time_step,
+                                                 kernel::TimeStepEstimate fallback) {
+  return kernel::parse_time_step_estimate(time_step.text(
+      "estimate", {"element", "pair", "spectral"}, kernel::time_step_estimate_name(fallback)));
+}
+
 CalibratedRock read_calibrated_rock(const std::string& file) {
   const ConfigNode params = ConfigNode::load_file(file);
   CalibratedRock rock;
@@ -81,8 +87,9 @@ CalibratedRock read_calibrated_rock(const std::string& file) {
   rock.bond_gap = specimen.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
   rock.slit_fraction = specimen.number("slit_fraction", slit_fraction_range(), 0.0);
   rock.local_damping = params.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
-  rock.time_step_safety =
-      params.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
+  const ConfigNode step = params.section("time_step");
+  rock.time_step_safety = step.number("safety", Range{0.0, 2.0, true, false}, 0.9);
+  rock.time_step_estimate = read_time_step_estimate(step, kernel::TimeStepEstimate::kElement);
   const ConfigNode loading = params.section("loading");
   rock.dimensionless_rate = loading.number("dimensionless_rate", Range::positive(), 0.0);
   rock.approach_factor = loading.number("approach_factor", Range::closed(1.0, 100.0), 1.0);
@@ -261,9 +268,8 @@ LabConfig read_lab_config(const ConfigNode& root, LabTest test) {
   step.allow_keys({"safety", "estimate", "fixed"});
   c.kernel.time_step_safety =
       step.number("safety", Range{0.0, 2.0, true, false}, rock ? rock->time_step_safety : 0.9);
-  c.kernel.estimate = step.text("estimate", {"element", "pair"}, "element") == "pair"
-                          ? kernel::TimeStepEstimate::kPair
-                          : kernel::TimeStepEstimate::kElement;
+  c.kernel.estimate = read_time_step_estimate(
+      step, rock ? rock->time_step_estimate : kernel::TimeStepEstimate::kElement);
   c.kernel.fixed_time_step = step.quantity("fixed", io::dim::kTime, Range::non_negative(), 0.0);
 
   const ConfigNode neighbor = root.section("neighbor");

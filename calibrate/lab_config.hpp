@@ -124,6 +124,8 @@ struct CalibratedRock {
   double slit_fraction = 0;   ///< [-]
   double local_damping = 0.7;
   double time_step_safety = 0.9;
+  /// time_step.estimate; a file without it was calibrated with the element bound.
+  kernel::TimeStepEstimate time_step_estimate = kernel::TimeStepEstimate::kElement;
   /// loading.dimensionless_rate: strain rate x L x sqrt(density r / k_n) x k_n r / R_n [-];
   /// 0 when the file has none. The strain rate at another length L follows from it.
   double dimensionless_rate = 0;
@@ -141,6 +143,11 @@ CalibratedRock read_calibrated_rock(const std::string& file);
 
 /// Reads `control` of a loading mapping ("ramp" or "output_samples"), `fallback` when absent.
 LoadingControl read_loading_control(const io::ConfigNode& loading, LoadingControl fallback);
+
+/// Reads `estimate` of a time_step mapping ("element", "pair" or "spectral"), `fallback` when
+/// absent.
+kernel::TimeStepEstimate read_time_step_estimate(const io::ConfigNode& time_step,
+                                                 kernel::TimeStepEstimate fallback);
 
 /// Reads a `material:` mapping (k_n, k_T, R_n, R_T, friction, density, options).
 MaterialConfig read_material(const io::ConfigNode& m);

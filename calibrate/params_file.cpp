@@ -206,7 +206,11 @@ void write_params(const std::string& path, const CalibrationTarget& g, const Cal
       << YAML::Comment("platen strain of the elastic packings' tests, 0.4 x the fit's sigma_c/E");
   y << YAML::EndMap;
   y << YAML::Key << "time_step" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-    << "safety" << YAML::Value << s.time_step_safety << YAML::EndMap;
+    << "safety" << YAML::Value << s.time_step_safety;
+  if (s.time_step_estimate != kernel::TimeStepEstimate::kElement)
+    y << YAML::Key << "estimate" << YAML::Value
+      << kernel::time_step_estimate_name(s.time_step_estimate);
+  y << YAML::EndMap;
   y << YAML::Key << "dimensionless" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "k_T/k_n" << YAML::Value << c.point.stiffness_ratio;
   y << YAML::Key << "R_T/R_n" << YAML::Value << c.point.strength_ratio;
@@ -388,7 +392,7 @@ ParamsFile read_params(const io::ConfigNode& root) {
   s.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   s.local_damping = root.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
   root.section("damping").allow_keys({"local", "viscous"});
-  root.section("time_step").allow_keys({"safety"});
+  root.section("time_step").allow_keys({"safety", "estimate"});
   const io::ConfigNode l = root.section("loading");
   l.allow_keys({"dimensionless_rate", "ucs_strain_rate", "brazilian_strain_rate", "approach_factor",
                 "control", "elastic_rate", "elastic_packing_strain"});
@@ -402,6 +406,9 @@ ParamsFile read_params(const io::ConfigNode& root) {
     s.elastic_packing_strain = l.number("elastic_packing_strain", Range::open(0.0, 0.5));
   s.time_step_safety =
       root.section("time_step").number("safety", Range{0.0, 2.0, true, false}, 0.9);
+  // Absent before stop 47: those files were made with the element bound.
+  s.time_step_estimate =
+      read_time_step_estimate(root.section("time_step"), kernel::TimeStepEstimate::kElement);
   if (!root.has("target")) root.fail("target", "is missing");
   const io::ConfigNode t = root.section("target");
   t.allow_keys({"E", "nu", "sigma_c", "sigma_t"});

@@ -27,6 +27,8 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
   std::string k = key;
   // Runs of the older control keep their keys, so that such journals stay valid.
   if (s.control == LoadingControl::kRamp) k += " control=ramp";
+  if (s.time_step_estimate != kernel::TimeStepEstimate::kElement)
+    k += std::string(" estimate=") + kernel::time_step_estimate_name(s.time_step_estimate);
   // Only the model options' own runs carry them, so the plain model's journals stay valid.
   if (s.slit_fraction > 0.0 || s.rolling_friction > 0.0) {
     std::snprintf(key, sizeof key, " slit=%.17g roll=%.17g", s.slit_fraction, s.rolling_friction);

@@ -73,10 +73,26 @@ TriaxialTarget read_triaxial(const io::ConfigNode& root, double sigma_c) {
 CalibrationTarget read_target(const io::ConfigNode& root) {
   using io::Range;
   namespace dim = io::dim;
-  root.allow_keys({"rock", "target", "density", "radius", "resolution", "radius_ratio", "friction",
-                   "bond_gap", "slit_fraction", "rolling_friction", "discs_per_packing",
-                   "elastic_packings", "dimensionless_rate", "strength_ratio", "triaxial",
-                   "tolerance", "seeds", "screening_packings", "verification_seeds"});
+  root.allow_keys({"rock",
+                   "target",
+                   "density",
+                   "radius",
+                   "resolution",
+                   "radius_ratio",
+                   "friction",
+                   "bond_gap",
+                   "slit_fraction",
+                   "rolling_friction",
+                   "discs_per_packing",
+                   "elastic_packings",
+                   "dimensionless_rate",
+                   "strength_ratio",
+                   "triaxial",
+                   "tolerance",
+                   "seeds",
+                   "screening_packings",
+                   "verification_seeds",
+                   "time_step_estimate"});
   CalibrationTarget t;
   t.source = root.file();
   t.rock = root.text("rock", {}, "rock");
@@ -103,6 +119,8 @@ CalibrationTarget read_target(const io::ConfigNode& root) {
   if (root.has("dimensionless_rate"))
     t.dimensionless_rate = root.number("dimensionless_rate",
                                        Range::closed(kMinDimensionlessRate, kMaxDimensionlessRate));
+  t.time_step_estimate = kernel::parse_time_step_estimate(
+      root.text("time_step_estimate", {"spectral", "element"}, "spectral"));
   if (root.has("strength_ratio"))
     t.strength_ratio = root.number("strength_ratio", Range::closed(1.0, 8.0));
   t.triaxial = read_triaxial(root, t.sigma_c);

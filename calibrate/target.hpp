@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/config_node.hpp"
+#include "kernel/simulation_options.hpp"
 
 namespace rockdem::calibrate {
 
@@ -75,6 +76,9 @@ struct CalibrationTarget {
   /// runs at it too, so the achieved values are those of tests at this rate
   /// (docs/calibration.md, "Loading rate").
   double dimensionless_rate = 0;
+  /// time_step_estimate: "spectral" (default) or "element", the older bound
+  /// (CalibrationSetup::time_step_estimate).
+  kernel::TimeStepEstimate time_step_estimate = kernel::TimeStepEstimate::kSpectral;
   /// R_T / R_n held fixed, in [1, 8] [-]; 0: searched in [1, 8]. The four targets leave it
   /// nearly free when sigma_c/sigma_t is out of reach (docs/calibration.md, "The granite"),
   /// and it sets the bonds' shear strength, which cutting loads.

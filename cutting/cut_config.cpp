@@ -41,6 +41,7 @@ RockConfig read_rock(const ConfigNode& root) {
     c.slit_fraction = calibrated.slit_fraction;
     c.local_damping = calibrated.local_damping;
     c.time_step_safety = calibrated.time_step_safety;
+    c.time_step_estimate = calibrated.time_step_estimate;
     // The cut also wants the measured strengths (for the analytical models) and the rock name.
     const ConfigNode params = ConfigNode::load_file(c.params_file);
     const ConfigNode achieved = params.section("achieved");
@@ -253,7 +254,7 @@ calibrate::SpecimenConfig block_specimen_config(const CutConfig& c) {
 }
 
 CutConfig read_cut_config(const ConfigNode& root) {
-  root.allow_keys({"rock", "block", "tool", "motion", "sleep", "output", "neighbor"});
+  root.allow_keys({"rock", "block", "tool", "motion", "sleep", "output", "neighbor", "time_step"});
   for (const char* key : {"rock", "block", "tool", "motion"})
     if (!root.has(key)) root.fail(key, "is missing");
   CutConfig c;
@@ -286,6 +287,9 @@ CutConfig read_cut_config(const ConfigNode& root) {
   const ConfigNode neighbor = root.section("neighbor");
   neighbor.allow_keys({"skin"});
   c.skin = neighbor.number("skin", Range{0.0, 2.0, true, false}, 0.3);
+  const ConfigNode step = root.section("time_step");
+  step.allow_keys({"estimate"});
+  c.rock.time_step_estimate = calibrate::read_time_step_estimate(step, c.rock.time_step_estimate);
   return c;
 }
 

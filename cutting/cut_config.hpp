@@ -24,6 +24,9 @@ struct RockConfig {
   double slit_fraction = 0.0;          ///< bonded pairs installed as slit interfaces [-]
   double local_damping = 0.7;          ///< [-]
   double time_step_safety = 0.9;       ///< [-]
+  /// The calibration's (element for a file without time_step.estimate, or inline material);
+  /// a case's time_step.estimate overrides it.
+  kernel::TimeStepEstimate time_step_estimate = kernel::TimeStepEstimate::kElement;
   /// The rock's strengths for the analytical models [Pa]: the calibrated specimens' verified
   /// means (what this DEM rock really has) and the laboratory targets; 0 where unknown.
   double sigma_c = 0, sigma_t = 0, target_sigma_c = 0, target_sigma_t = 0;

@@ -97,6 +97,11 @@ struct RunState {
   long pass = 0, step = 0, done = 0;  // pass, step within it, steps of all passes so far
   std::vector<long> pass_steps;
   long total_steps = 0;
+  // Steps between force samples and between snapshots, fixed when the run starts: the step
+  // counts are recounted whenever the time step changes (recount_remaining_steps), and a
+  // resumed run must keep the intervals it began with (it did not until stop 47, which no
+  // test saw while the element bound kept the step constant).
+  long sample_every = 1, snapshot_every = 0;
   bool pass_open = false;        // the pass's starting values below are set
   double pass_start_time = 0.0;  // the simulation's time when the pass opened [s]
   double work_before = 0.0;
@@ -161,6 +166,7 @@ void visit_run(kernel::StateVisitor& v, RunState& s) {
   v.text("input_hash", s.input_hash);
   v.value("pass", s.pass), v.value("step", s.step), v.value("done", s.done);
   v.array("pass_steps", s.pass_steps), v.value("total_steps", s.total_steps);
+  v.value("sample_every", s.sample_every), v.value("snapshot_every", s.snapshot_every);
   v.value("pass_open", s.pass_open), v.value("work_before", s.work_before);
   v.value("pass_start_time", s.pass_start_time);
   v.value("broken_before", s.broken_before);
@@ -229,6 +235,9 @@ RunState start_fresh(const CutConfig& c, const CutRunFiles& files, CutScene& sce
     state.pass_steps.push_back(pass_step_count(scene.duration, dt));
     state.total_steps += state.pass_steps.back();
   }
+  state.sample_every = std::max(1L, state.total_steps / c.output.samples);
+  state.snapshot_every =
+      c.output.snapshots > 0 ? std::max(1L, state.total_steps / c.output.snapshots) : 0;
   start_pass(c, scene, 0);
   return state;
 }
@@ -274,9 +283,8 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
   const auto run_start = std::chrono::steady_clock::now();
   auto last_checkpoint = run_start;
   const int passes = static_cast<int>(c.motion.tracks.size());
-  const long every = std::max(1L, st.total_steps / c.output.samples);
-  const long snapshot_every =
-      c.output.snapshots > 0 ? std::max(1L, st.total_steps / c.output.snapshots) : 0;
+  const long every = st.sample_every;
+  const long snapshot_every = st.snapshot_every;
   const bool snapshots = snapshot_every > 0 && !files.snapshot_base.empty();
   io::Progress progress("cut");
   for (int k = static_cast<int>(st.pass); k < passes; ++k) {

@@ -90,6 +90,7 @@ CutScene make_cut_scene(const CutConfig& c) {
   o.rolling_friction = m.rolling_friction;
   o.local_damping = c.rock.local_damping;
   o.time_step_safety = c.rock.time_step_safety;
+  o.estimate = c.rock.time_step_estimate;
   double r_min = packing.radius[0];
   for (double r : packing.radius) r_min = std::min(r_min, r);
   o.skin = c.skin * r_min;

@@ -432,35 +432,6 @@ double Simulation::tool_travel_excess() const {
   return excess;
 }
 
-void Simulation::update_time_step() {
-  std::vector<InteractionStiffness> list;
-  list.reserve(intact_bonds_ + contacts_.size());
-  const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
-  for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b]) list.push_back({bonds_.i[b], bonds_.j[b], k_n, k_T});
-  for (std::size_t c = 0; c < contacts_.size(); ++c)
-    list.push_back({contacts_.i[c], contacts_.j[c], k_n, k_T});
-  for (const auto& w : walls_)
-    for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness});
-  for (const auto& t : tools_)
-    for (int a : t.candidates) list.push_back({a, -1, t.stiffness, t.shear_stiffness});
-  // An anchor acts at the centre: a spring to ground with no lever, so no rotational mode.
-  for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
-    list.push_back({anchors_.sphere[k], -1, anchors_.params[k].stiffness.maxCoeff(), 0.0});
-  const double omega = estimate_max_frequency(list, particles_.mass, particles_.inertia,
-                                              particles_.radius, options_.estimate);
-  // The anchors' dashpots do not lower it: they act on the implicit velocity at t
-  // (apply_anchors), which keeps the central difference's limit 2 / omega.
-  dt_critical_ =
-      kernel::critical_time_step(omega, options_.viscous_damping, options_.local_damping);
-  if (options_.fixed_time_step > 0.0)
-    dt_ = options_.fixed_time_step;
-  else if (std::isfinite(dt_critical_))
-    dt_ = options_.time_step_safety * dt_critical_;
-  else if (dt_ <= 0.0)
-    dt_ = 1e-6;  // nothing interacts yet: any step is stable; refined at the next rebuild
-}
-
 void Simulation::compute_bond_forces() {
   bond_failure_.assign(bonds_.size(), 0);
   const double dt = dt_;

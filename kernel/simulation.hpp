@@ -21,6 +21,7 @@
 #include "kernel/particles.hpp"
 #include "kernel/simulation_options.hpp"
 #include "kernel/state_visitor.hpp"
+#include "kernel/time_step_spectral.hpp"
 #include "kernel/tool.hpp"
 #include "kernel/wall.hpp"
 
@@ -188,6 +189,10 @@ class Simulation {
   long steps() const { return steps_; }
   double time_step() const;                                   ///< dt in use [s]
   double critical_time_step() const { return dt_critical_; }  ///< latest dt_cr estimate [s]
+  /// The latest Lanczos estimate, when options.estimate is kSpectral (zeros otherwise).
+  const SpectralEstimate& spectral_estimate() const { return last_spectral_; }
+  /// The assembled linear system of the current lists (kernel/time_step_spectral.hpp).
+  std::vector<LinearInteraction> linear_interactions() const;
   int rebuilds() const { return rebuilds_; }
   int bond_count() const { return static_cast<int>(bonds_.size()); }
   int intact_bond_count() const { return intact_bonds_; }
@@ -223,6 +228,8 @@ class Simulation {
   /// sum, and broken bonds within a skin of their rest length.
   std::vector<std::pair<int, int>> contact_candidates() const;
   void update_time_step();
+  /// omega_max by the element (or pair) estimate over the current lists [rad/s].
+  double element_max_frequency() const;
   /// Each sphere's entries in `pairs` (pair index x 2 + side); with `keep`, only the pairs
   /// whose flag is set.
   void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries,
@@ -314,6 +321,7 @@ class Simulation {
   double max_displacement_ = 0.0;
   double dt_ = 0.0;
   double dt_critical_ = 0.0;
+  SpectralEstimate last_spectral_;
   double time_ = 0.0;
   long steps_ = 0;
   int rebuilds_ = 0;

@@ -14,6 +14,24 @@ bool check(bool ok, const char* field, const char* range, double value, std::str
 }
 }  // namespace
 
+const char* time_step_estimate_name(TimeStepEstimate e) {
+  switch (e) {
+    case TimeStepEstimate::kElement:
+      return "element";
+    case TimeStepEstimate::kPair:
+      return "pair";
+    case TimeStepEstimate::kSpectral:
+      return "spectral";
+  }
+  return "element";
+}
+
+TimeStepEstimate parse_time_step_estimate(const std::string& name) {
+  if (name == "pair") return TimeStepEstimate::kPair;
+  if (name == "spectral") return TimeStepEstimate::kSpectral;
+  return TimeStepEstimate::kElement;
+}
+
 bool SimulationOptions::IsValid(std::string* error) const {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   return check(positive(bond.k_n), "bond.k_n", "(0, inf) N/m", bond.k_n, error) &&

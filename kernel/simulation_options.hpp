@@ -18,7 +18,17 @@ enum class TimeStepEstimate {
   /// The seed paper's literal estimate: full masses in each pair. Exact for two bodies,
   /// too optimistic (unsafe) for dense packings; kept for comparison studies.
   kPair,
+  /// omega_max itself: the largest eigenvalue of the linearised system of the current lists
+  /// (bonds, listed contacts touching or not, walls, tools, anchors) by Lanczos iteration
+  /// (kernel/time_step_spectral.hpp). Costs a few dozen stiffness products at each neighbour
+  /// build; allows a longer step than kElement (docs/performance.md, "Spectral time step").
+  kSpectral,
 };
+
+/// "element", "pair", "spectral".
+const char* time_step_estimate_name(TimeStepEstimate e);
+/// The inverse; anything else is kElement (callers check the text against the names first).
+TimeStepEstimate parse_time_step_estimate(const std::string& name);
 
 struct SimulationOptions {
   BondBrittleParams bond{0, 0, 0, 0, 0};  ///< k_n [N/m], k_T [N/m], R_n [N], R_T [N]

@@ -65,8 +65,9 @@ void expect_same(const cutting::CutResult& a, const cutting::CutResult& b) {
   EXPECT_EQ(a.energy.boundary_elastic, b.energy.boundary_elastic);
 }
 
-cutting::CutConfig case_config(const fs::path& file, bool absorbing = false) {
-  std::string text = kCase;
+cutting::CutConfig case_config(const fs::path& file, bool absorbing = false,
+                               const std::string& extra = "") {
+  std::string text = kCase + extra;
   if (absorbing) {
     text.replace(text.find("fixed_layer: 1}"), 15, "fixed_layer: 1, boundary: absorbing}");
     text.replace(text.find("  radius: 2.5 mm\n"), 16, "  radius: 2.5 mm\n  E: 10 GPa\n  nu: 0.2\n");
@@ -104,6 +105,23 @@ TEST_P(RestartBoundary, CutContinuedFromItsCheckpointMatchesTheUninterruptedRun)
 
 INSTANTIATE_TEST_SUITE_P(Layers, RestartBoundary, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "absorbing" : "held"; });
+
+// The spectral step is a function of the state at each neighbour build and nothing else, so a
+// restored run steps exactly as the uninterrupted one.
+TEST(Restart, SpectralTimeStepContinuesBitForBit) {
+  const auto dir = ts::scratch("restart-spectral");
+  const auto config = case_config(dir / "case.yaml", false, "time_step: {estimate: spectral}\n");
+  ASSERT_EQ(config.rock.time_step_estimate, kernel::TimeStepEstimate::kSpectral);
+  cutting::CutRunFiles files;
+  files.checkpoint = (dir / "checkpoint.h5").string();
+  files.input_hash = "same";
+  const auto whole = cutting::run_cut(config, files);
+  files.restart = files.checkpoint;
+  files.checkpoint = (dir / "again.h5").string();
+  const auto continued = cutting::run_cut(config, files);
+  EXPECT_TRUE(continued.restarted);
+  expect_same(whole, continued);
+}
 
 TEST(Restart, CutKilledWithSigkillAndRestartedWritesTheSameForces) {
   const auto dir = ts::scratch("restart-kill");

@@ -61,6 +61,7 @@
 - {kind: target, file: target/elastic_packings_past_largest_seed.yaml, expect: "run past the largest packing seed"}
 - {kind: target, file: target/nan_strength.yaml, expect: "not a finite number"}
 - {kind: target, file: target/empty.yaml, expect: "the file is empty"}
+- {kind: target, file: target/time_step_estimate_unknown.yaml, expect: "'time_step_estimate' (line 4): 'exact' is not one of spectral | element"}
 - {kind: params, file: params/unknown_top_key.yaml, expect: "unknown key"}
 - {kind: params, file: params/unknown_material_key.yaml, expect: "unknown key; did you mean 'rolling_friction'"}
 - {kind: params, file: params/negative_stiffness.yaml, expect: "'material.k_n'"}
@@ -69,10 +70,12 @@
 - {kind: params, file: params/truncated.yaml, expect: ""}
 - {kind: params, file: params/seed_list_bad.yaml, expect: "'verification.seeds'"}
 - {kind: params, file: params/elastic_packing_strain_too_large.yaml, expect: "'loading.elastic_packing_strain'"}
+- {kind: params, file: params/time_step_estimate_unknown.yaml, expect: "'time_step.estimate'"}
 - {kind: cut, file: cut/unknown_tool_key.yaml, expect: "did you mean 'cone_angle'"}
 - {kind: cut, file: cut/bad_motion.yaml, expect: "'zigzag' is not one of"}
 - {kind: cut, file: cut/negative_depth.yaml, expect: "'motion.depth'"}
 - {kind: cut, file: cut/solid_fraction_too_large.yaml, expect: "'block.solid_fraction'"}
+- {kind: cut, file: cut/time_step_estimate_unknown.yaml, expect: "'time_step.estimate'"}
 - {kind: cut, file: cut/both_rock_sources.yaml, expect: "give exactly one of"}
 - {kind: cut, file: cut/params_not_found.yaml, expect: "not found"}
 - {kind: cut, file: cut/stl_not_found.yaml, expect: "not found"}

@@ -1,0 +1,123 @@
+// The critical time step of a simulation, re-estimated at every neighbour build.
+#include <cmath>
+#include <vector>
+
+#include "kernel/law_rolling_resistance.hpp"
+#include "kernel/simulation.hpp"
+#include "kernel/sphere_mesh_contact.hpp"
+#include "kernel/time_step.hpp"
+
+namespace rockdem::kernel {
+
+double Simulation::element_max_frequency() const {
+  std::vector<InteractionStiffness> list;
+  list.reserve(intact_bonds_ + contacts_.size());
+  const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bond_intact_[b]) list.push_back({bonds_.i[b], bonds_.j[b], k_n, k_T});
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    list.push_back({contacts_.i[c], contacts_.j[c], k_n, k_T});
+  for (const auto& w : walls_)
+    for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness});
+  for (const auto& t : tools_)
+    for (int a : t.candidates) list.push_back({a, -1, t.stiffness, t.shear_stiffness});
+  // An anchor acts at the centre: a spring to ground with no lever, so no rotational mode.
+  for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
+    list.push_back({anchors_.sphere[k], -1, anchors_.params[k].stiffness.maxCoeff(), 0.0});
+  // The spectral estimate is taken relative to the element bound (update_time_step).
+  const auto estimate = options_.estimate == TimeStepEstimate::kPair ? TimeStepEstimate::kPair
+                                                                     : TimeStepEstimate::kElement;
+  return estimate_max_frequency(list, particles_.mass, particles_.inertia, particles_.radius,
+                                estimate);
+}
+
+std::vector<LinearInteraction> Simulation::linear_interactions() const {
+  const auto& p = particles_;
+  const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
+  std::vector<LinearInteraction> list;
+  list.reserve(intact_bonds_ + contacts_.size());
+  auto sphere_pair = [&](int i, int j, double k_roll_factor) {
+    LinearInteraction s;
+    s.i = i;
+    s.j = j;
+    const Vec3 d = p.position[j] - p.position[i];
+    const double distance = d.norm();
+    s.normal = distance > 0.0 ? Vec3(d / distance) : Vec3::UnitX();
+    s.arm_i = distance * p.radius[i] / (p.radius[i] + p.radius[j]);
+    s.arm_j = distance - s.arm_i;
+    s.k_n = k_n;
+    s.k_T = k_T;
+    const double rolling = rolling_radius(p.radius[i], p.radius[j]);
+    s.k_roll = k_roll_factor * k_T * rolling * rolling;
+    return s;
+  };
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bond_intact_[b]) list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], 0.0));
+  // Every listed pair counts, touching or not: one that closes before the next build must not
+  // find the step too long. That makes the estimate an upper bound over the list's contacts.
+  const double rolling = options_.rolling_friction > 0.0 ? 1.0 : 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    list.push_back(sphere_pair(contacts_.i[c], contacts_.j[c], rolling));
+  for (const auto& w : walls_)
+    for (int a : w.candidates) {
+      LinearInteraction s;
+      s.i = a;
+      s.normal = -w.normal;
+      s.arm_i = std::max(0.0, std::min(p.radius[a], w.distance(p.position[a])));
+      s.k_n = w.stiffness;
+      s.k_T = w.shear_stiffness;
+      list.push_back(s);
+    }
+  for (const auto& t : tools_)
+    for (std::size_t c = 0; c < t.candidates.size(); ++c) {
+      const int a = t.candidates[c];
+      const std::span<const int> facets(t.facet_list.data() + t.facet_start[c],
+                                        t.facet_list.data() + t.facet_start[c + 1]);
+      const auto contact =
+          sphere_mesh_contact(p.position[a], p.radius[a], t.vertices, t.mesh.facets, facets);
+      LinearInteraction s;
+      s.i = a;
+      s.normal = contact.normal;
+      s.arm_i = std::max(0.0, std::min(p.radius[a], contact.distance));
+      s.k_n = t.stiffness;
+      s.k_T = t.shear_stiffness;
+      list.push_back(s);
+    }
+  // An anchor's springs act at the centre along x, y and z.
+  for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
+    for (int axis = 0; axis < 3; ++axis) {
+      LinearInteraction s;
+      s.i = anchors_.sphere[k];
+      s.normal = Vec3::Unit(axis);
+      s.k_n = anchors_.params[k].stiffness[axis];
+      list.push_back(s);
+    }
+  return list;
+}
+
+void Simulation::update_time_step() {
+  double omega = element_max_frequency();
+  if (options_.estimate == TimeStepEstimate::kSpectral && omega > 0.0) {
+    const auto list = linear_interactions();
+    last_spectral_ =
+        spectral_max_frequency(list, particles_.mass, particles_.inertia, particles_.fixed);
+    // Taken as a ratio to the element bound, rounded up to 1/1024: a last-bit difference in
+    // the Lanczos sums then cannot change the step, so runs that Huang's scaling makes the
+    // same motion (a calibration's probes at other k_n and R_n) stay so step for step, as
+    // with the bound alone (Scaling.StrengthsScaleAtAFixedBreakingStretch).
+    const double ratio = std::ceil(last_spectral_.omega / omega * 1024.0) / 1024.0;
+    omega *= ratio;
+  }
+  // The anchors' dashpots do not lower it: they act on the implicit velocity at t
+  // (apply_anchors), which keeps the central difference's limit 2 / omega.
+  dt_critical_ =
+      kernel::critical_time_step(omega, options_.viscous_damping, options_.local_damping);
+  if (options_.fixed_time_step > 0.0)
+    dt_ = options_.fixed_time_step;
+  else if (std::isfinite(dt_critical_))
+    dt_ = options_.time_step_safety * dt_critical_;
+  else if (dt_ <= 0.0)
+    dt_ = 1e-6;  // nothing interacts yet: any step is stable; refined at the next rebuild
+}
+
+}  // namespace rockdem::kernel

@@ -1,0 +1,206 @@
+// The Lanczos estimate of omega_max (kernel/time_step_spectral.hpp) against closed forms, and
+// the central difference's stability limit at the step it gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "kernel/simulation.hpp"
+#include "kernel/splitmix64.hpp"
+#include "kernel/time_step.hpp"
+#include "kernel/time_step_spectral.hpp"
+
+using namespace rockdem::kernel;
+
+namespace {
+
+constexpr double kRadius = 1e-3, kStiffness = 1e6, kDensity = 2500.0;
+// The estimate adds the top Ritz value's residual, at most the tolerance (2e-3) of it, so
+// omega may lie up to 1e-3 above an exact eigenvalue.
+constexpr double kAtMost = 1e-3;
+
+double sphere_mass() { return kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3); }
+
+// Highest mode of a free chain of n equal masses and springs.
+double chain_frequency(int n, double k, double m) {
+  return 2.0 * std::sqrt(k / m) * std::sin(std::numbers::pi * (n - 1) / (2.0 * n));
+}
+
+}  // namespace
+
+TEST(SpectralEstimate, FreeChainMatchesClosedForm) {
+  const int n = 40;
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  std::vector<LinearInteraction> springs;
+  for (int a = 0; a + 1 < n; ++a) {
+    LinearInteraction s;
+    s.i = a;
+    s.j = a + 1;
+    s.k_n = kStiffness;
+    springs.push_back(s);
+  }
+  std::vector<double> mass(n, m), inertia(n, J);
+  const auto e = spectral_max_frequency(springs, mass, inertia, {});
+  EXPECT_NEAR(e.omega / chain_frequency(n, kStiffness, m), 1.0, 2e-3) << e.iterations;
+}
+
+// A calibration's specimens have M^-1 K near 1e15 s^-2: the Lanczos vectors must be normalised
+// by multiplying, not by adding (f - 1) x itself, which loses everything but the last digits
+// (the first version did, and overestimated omega_max by up to 4 %). Scaling k by 4^8 must
+// scale omega by 16 to the last bit.
+TEST(SpectralEstimate, ScalesExactlyWithTheStiffness) {
+  const int n = 40;
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  auto chain = [&](double k) {
+    std::vector<LinearInteraction> springs;
+    for (int a = 0; a + 1 < n; ++a) {
+      LinearInteraction s;
+      s.i = a;
+      s.j = a + 1;
+      s.normal = Vec3(1, 2, 2) / 3.0;
+      s.arm_i = s.arm_j = kRadius;
+      s.k_n = k;
+      s.k_T = 0.3 * k;
+      springs.push_back(s);
+    }
+    const std::vector<double> mass(n, m), inertia(n, J);
+    return spectral_max_frequency(springs, mass, inertia, {});
+  };
+  const auto soft = chain(kStiffness), stiff = chain(65536.0 * 1e3 * kStiffness);
+  EXPECT_EQ(soft.iterations, stiff.iterations);
+  EXPECT_DOUBLE_EQ(stiff.omega, 256.0 * std::sqrt(1e3) * soft.omega);
+}
+
+TEST(SpectralEstimate, BondedPairWithRotationMatchesTwoBodyOscillator) {
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  for (double kt_ratio : {0.1, 1.0}) {
+    LinearInteraction s;
+    s.i = 0;
+    s.j = 1;
+    s.normal = Vec3(1, 1, 0).normalized();
+    s.arm_i = s.arm_j = kRadius;
+    s.k_n = kStiffness;
+    s.k_T = kt_ratio * kStiffness;
+    const std::vector<double> mass(2, m), inertia(2, J);
+    const auto e = spectral_max_frequency({&s, 1}, mass, inertia, {});
+    const double exact = interaction_frequency(s.k_n, s.k_T, m, J, kRadius, m, J, kRadius);
+    EXPECT_NEAR(e.omega / exact, 1.0, kAtMost) << kt_ratio;
+  }
+}
+
+TEST(SpectralEstimate, FixedBodyActsAsGround) {
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  LinearInteraction s;
+  s.i = 0;
+  s.j = 1;
+  s.arm_i = s.arm_j = kRadius;
+  s.k_n = kStiffness;
+  s.k_T = kStiffness;
+  const std::vector<double> mass(2, m), inertia(2, J);
+  const std::vector<unsigned char> fixed{0, 1};
+  const auto e = spectral_max_frequency({&s, 1}, mass, inertia, fixed);
+  // Against ground the tangential mode, rotation included, is the highest: k_T (1/m + r^2/J).
+  EXPECT_NEAR(e.omega / interaction_frequency(0.0, kStiffness, m, J, kRadius, 0, 0, 0), 1.0,
+              kAtMost);
+}
+
+TEST(SpectralEstimate, RollingSpringStiffensTheRotation) {
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  LinearInteraction s;
+  s.i = 0;
+  s.j = -1;
+  s.k_roll = 50.0 * kStiffness * kRadius * kRadius;  // far above the other springs
+  s.k_n = kStiffness;
+  const std::vector<double> mass(1, m), inertia(1, J);
+  const auto e = spectral_max_frequency({&s, 1}, mass, inertia, {});
+  EXPECT_NEAR(e.omega / std::sqrt(s.k_roll / J), 1.0, kAtMost);
+}
+
+TEST(SpectralEstimate, BadOptionsNameTheField) {
+  std::string error;
+  SpectralOptions o;
+  EXPECT_TRUE(o.IsValid(&error));
+  o.max_iterations = 2;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("max_iterations"), std::string::npos) << error;
+  o = {};
+  o.tolerance = 0.0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("tolerance"), std::string::npos) << error;
+}
+
+namespace {
+
+// A bonded simple-cubic lattice of n^3 spheres, every axis neighbour bonded, random velocities.
+// With k_T -> 0 it is three families of independent chains along x, y and z.
+Simulation make_lattice(int n, SimulationOptions o) {
+  Particles p;
+  std::uint64_t state = 5;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z) {
+        p.add(2.0 * kRadius * Vec3(x, y, z), kRadius, kDensity);
+        for (int c = 0; c < 3; ++c) {
+          p.velocity.back()[c] = 1e-3 * (unit_interval(splitmix64(state)) - 0.5);
+          state += 0x9e3779b97f4a7c15ULL;
+        }
+      }
+  o.domain = Eigen::AlignedBox3d(Vec3::Constant(-1.0), Vec3::Constant(1.0));
+  Simulation s(std::move(p), o);
+  auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z) {
+        if (x + 1 < n) s.add_bond(index(x, y, z), index(x + 1, y, z));
+        if (y + 1 < n) s.add_bond(index(x, y, z), index(x, y + 1, z));
+        if (z + 1 < n) s.add_bond(index(x, y, z), index(x, y, z + 1));
+      }
+  return s;
+}
+
+SimulationOptions lattice_options(TimeStepEstimate estimate) {
+  SimulationOptions o;
+  o.bond = {kStiffness, 1e-6 * kStiffness, 1e12, 1e12, 0.0};
+  o.local_damping = 0.0;
+  o.estimate = estimate;
+  return o;
+}
+
+// Largest speed after `steps` at dt = factor x the spectral dt_cr; infinite if it blew up.
+double lattice_speed_after(double factor, long steps) {
+  auto probe = make_lattice(6, lattice_options(TimeStepEstimate::kSpectral));
+  probe.step();
+  auto o = lattice_options(TimeStepEstimate::kSpectral);
+  o.fixed_time_step = factor * probe.critical_time_step();
+  auto s = make_lattice(6, o);
+  try {
+    s.run(steps);
+  } catch (const InstabilityError&) {
+    return std::numeric_limits<double>::infinity();
+  }
+  double fastest = 0.0;
+  for (const auto& v : s.particles().velocity) fastest = std::max(fastest, v.norm());
+  return fastest;
+}
+
+}  // namespace
+
+TEST(SpectralEstimate, LatticeMatchesItsChainsAndTheElementBoundIsAbove) {
+  const int n = 6;
+  const double exact = chain_frequency(n, kStiffness, sphere_mass());
+  auto spectral = make_lattice(n, lattice_options(TimeStepEstimate::kSpectral));
+  spectral.step();
+  const double omega = 2.0 / spectral.critical_time_step();
+  EXPECT_NEAR(omega / exact, 1.0, 2e-3) << spectral.spectral_estimate().iterations;
+  auto element = make_lattice(n, lattice_options(TimeStepEstimate::kElement));
+  element.step();
+  EXPECT_GT(2.0 / element.critical_time_step(), omega);
+}
+
+// The step the estimate gives is the stability limit itself: a little below it the lattice
+// keeps its kinetic energy, a little above it the highest chain mode grows without bound.
+TEST(SpectralEstimate, ItsStepIsTheStabilityLimit) {
+  EXPECT_LT(lattice_speed_after(0.97, 20000), 1e-2);  // started below 1e-3 m/s
+  EXPECT_GT(lattice_speed_after(1.05, 20000), 1.0);
+}
