@@ -131,9 +131,8 @@ std::string csv_field(std::string text) {
 
 int run_stability_sweep(const CommandLine& cl) {
   std::ostringstream csv;
-  csv << "family,estimate,factor,kt_ratio,radius_ratio,damping,speed,overlap,stable,steps,dt,dt_"
-         "critical,"
-         "balance_error,stopped_by\n";
+  csv << "family,estimate,factor,kt_ratio,radius_ratio,damping,speed,overlap,stable,steps,dt,"
+         "dt_critical,balance_error,stopped_by\n";
   std::printf("%-9s %-8s %6s %6s %5s %5s %7s %7s %6s %9s  %s\n", "family", "estimate", "dt/est",
               "kT/kn", "r1:r2", "alpha", "speed", "overlap", "stable", "energy", "stopped by");
   for (const auto& k : plan()) {

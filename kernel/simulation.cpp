@@ -766,10 +766,7 @@ void Simulation::compute_tool_forces() {
 #pragma omp parallel for schedule(static) if (n > options_.parallel_threshold)
     for (long c = 0; c < n; ++c) {
       const int a = t.candidates[c];
-      const std::span<const int> facets(t.facet_list.data() + t.facet_start[c],
-                                        t.facet_list.data() + t.facet_start[c + 1]);
-      const auto g =
-          sphere_mesh_contact(p.position[a], p.radius[a], t.vertices, t.mesh.facets, facets);
+      const auto g = t.candidate_contact(c, p.position[a], p.radius[a]);
       if (!g.touching) {
         t.shear[c].setZero();
         continue;
@@ -1125,10 +1122,7 @@ double Simulation::contact_energy() const {
   for (const auto& t : tools_)
     for (std::size_t c = 0; c < t.candidates.size(); ++c) {
       const int a = t.candidates[c];
-      const std::span<const int> facets(t.facet_list.data() + t.facet_start[c],
-                                        t.facet_list.data() + t.facet_start[c + 1]);
-      const auto g =
-          sphere_mesh_contact(p.position[a], p.radius[a], t.vertices, t.mesh.facets, facets);
+      const auto g = t.candidate_contact(c, p.position[a], p.radius[a]);
       if (g.touching)
         e += 0.5 * t.stiffness * g.overlap * g.overlap +
              0.5 * t.shear_stiffness * t.shear[c].squaredNorm();

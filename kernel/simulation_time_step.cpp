@@ -4,7 +4,6 @@
 
 #include "kernel/law_rolling_resistance.hpp"
 #include "kernel/simulation.hpp"
-#include "kernel/sphere_mesh_contact.hpp"
 #include "kernel/time_step.hpp"
 
 namespace rockdem::kernel {
@@ -71,10 +70,7 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   for (const auto& t : tools_)
     for (std::size_t c = 0; c < t.candidates.size(); ++c) {
       const int a = t.candidates[c];
-      const std::span<const int> facets(t.facet_list.data() + t.facet_start[c],
-                                        t.facet_list.data() + t.facet_start[c + 1]);
-      const auto contact =
-          sphere_mesh_contact(p.position[a], p.radius[a], t.vertices, t.mesh.facets, facets);
+      const auto contact = t.candidate_contact(c, p.position[a], p.radius[a]);
       LinearInteraction s;
       s.i = a;
       s.normal = contact.normal;

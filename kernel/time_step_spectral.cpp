@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "kernel/splitmix64.hpp"
@@ -81,6 +82,8 @@ SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> sprin
                                         std::span<const double> inertia,
                                         std::span<const unsigned char> fixed,
                                         const SpectralOptions& options) {
+  if (std::string error; !options.IsValid(&error))
+    throw std::invalid_argument("spectral_max_frequency: " + error);
   const std::size_t n = mass.size();
   // The symmetric form S K S, S = M^-1/2 (0 for a fixed body), has the eigenvalues of M^-1 K.
   std::vector<double> s_u(n), s_theta(n);

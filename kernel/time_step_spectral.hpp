@@ -42,6 +42,7 @@ struct SpectralEstimate {
 
 /// Largest natural frequency of the bodies joined by the interactions. Fixed bodies (fixed[a]
 /// != 0) do not move, so they act as ground. Deterministic for the inputs and the seed.
+/// Throws std::invalid_argument naming the field if the options are not valid.
 SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> interactions,
                                         std::span<const double> mass,
                                         std::span<const double> inertia,

@@ -7,6 +7,7 @@
 // Spheres touch it through the frictional contact law, without cohesion.
 #include <vector>
 
+#include "kernel/sphere_mesh_contact.hpp"
 #include "kernel/tool_mesh.hpp"
 
 namespace rockdem::kernel {
@@ -58,6 +59,13 @@ struct Tool {
   Eigen::Matrix3d rotation() const { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
   /// Velocity of the tool's material point at x [m/s].
   Vec3 velocity_at(const Vec3& x) const { return velocity + angular_speed * axis.cross(x - pivot); }
+  /// Contact of candidate c (a sphere of `candidates` at `centre`, radius [m]) with the facets
+  /// listed for it at the last neighbour build.
+  SphereMeshContact candidate_contact(std::size_t c, const Vec3& centre, double radius) const {
+    const std::span<const int> near(facet_list.data() + facet_start[c],
+                                    facet_list.data() + facet_start[c + 1]);
+    return sphere_mesh_contact(centre, radius, vertices, mesh.facets, near);
+  }
   /// Puts the vertices where the pose says.
   void place_vertices();
   /// Sets `reach` from the vertices and the pivot (a rigid body's is constant; call it after

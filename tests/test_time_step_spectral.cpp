@@ -48,8 +48,8 @@ TEST(SpectralEstimate, FreeChainMatchesClosedForm) {
 // A calibration's specimens have M^-1 K near 1e15 s^-2: the Lanczos vectors must be normalised
 // by multiplying, not by adding (f - 1) x itself, which loses everything but the last digits
 // (the first version did, and overestimated omega_max by up to 4 %). Scaling k by 4^8 must
-// scale omega by 16 to the last bit.
-TEST(SpectralEstimate, ScalesExactlyWithTheStiffness) {
+// scale omega by 256 with the same iterations.
+TEST(SpectralEstimate, ScalesWithTheStiffness) {
   const int n = 40;
   const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
   auto chain = [&](double k) {
@@ -67,9 +67,12 @@ TEST(SpectralEstimate, ScalesExactlyWithTheStiffness) {
     const std::vector<double> mass(n, m), inertia(n, J);
     return spectral_max_frequency(springs, mass, inertia, {});
   };
-  const auto soft = chain(kStiffness), stiff = chain(65536.0 * 1e3 * kStiffness);
+  // 4^8: the Lanczos vectors and coefficients scale exactly; only the tridiagonal eigensolver
+  // (which normalises by its largest entry) may differ in the last bits, which is why the
+  // kernel rounds its ratio to the element bound (kernel/simulation_time_step.cpp).
+  const auto soft = chain(kStiffness), stiff = chain(65536.0 * kStiffness);
   EXPECT_EQ(soft.iterations, stiff.iterations);
-  EXPECT_DOUBLE_EQ(stiff.omega, 256.0 * std::sqrt(1e3) * soft.omega);
+  EXPECT_NEAR(stiff.omega / (256.0 * soft.omega), 1.0, 1e-13);
 }
 
 TEST(SpectralEstimate, BondedPairWithRotationMatchesTwoBodyOscillator) {
@@ -115,6 +118,16 @@ TEST(SpectralEstimate, RollingSpringStiffensTheRotation) {
   const std::vector<double> mass(1, m), inertia(1, J);
   const auto e = spectral_max_frequency({&s, 1}, mass, inertia, {});
   EXPECT_NEAR(e.omega / std::sqrt(s.k_roll / J), 1.0, kAtMost);
+}
+
+TEST(SpectralEstimate, RefusesBadOptions) {
+  LinearInteraction s;
+  s.j = -1;
+  s.k_n = kStiffness;
+  const std::vector<double> mass(1, sphere_mass()), inertia(1, 1e-12);
+  SpectralOptions o;
+  o.max_iterations = 2;
+  EXPECT_THROW(spectral_max_frequency({&s, 1}, mass, inertia, {}, o), std::invalid_argument);
 }
 
 TEST(SpectralEstimate, BadOptionsNameTheField) {
