@@ -191,7 +191,8 @@ class Simulation {
   double critical_time_step() const { return dt_critical_; }  ///< latest dt_cr estimate [s]
   /// The latest Lanczos estimate, when options.estimate is kSpectral (zeros otherwise).
   const SpectralEstimate& spectral_estimate() const { return last_spectral_; }
-  /// The assembled linear system of the current lists (kernel/time_step_spectral.hpp).
+  /// The assembled linear system of the current lists (kernel/time_step_spectral.hpp),
+  /// without the pairs whose two ends are held and the boundaries' springs on held spheres.
   std::vector<LinearInteraction> linear_interactions() const;
   int rebuilds() const { return rebuilds_; }
   int bond_count() const { return static_cast<int>(bonds_.size()); }

@@ -33,6 +33,9 @@ double Simulation::element_max_frequency() const {
 std::vector<LinearInteraction> Simulation::linear_interactions() const {
   const auto& p = particles_;
   const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
+  // Pairs of two held spheres have no mode. Sleepers count as moving: they wake between
+  // builds, and estimating again at each wake cost more than it saved (docs/performance.md).
+  auto still = [&](int a) { return p.fixed[a] != 0; };
   std::vector<LinearInteraction> list;
   list.reserve(intact_bonds_ + contacts_.size());
   auto sphere_pair = [&](int i, int j, double k_roll_factor) {
@@ -51,14 +54,17 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
     return s;
   };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b]) list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], 0.0));
+    if (bond_intact_[b] && !(still(bonds_.i[b]) && still(bonds_.j[b])))
+      list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], 0.0));
   // Every listed pair counts, touching or not: one that closes before the next build must not
   // find the step too long. That makes the estimate an upper bound over the list's contacts.
   const double rolling = options_.rolling_friction > 0.0 ? 1.0 : 0.0;
   for (std::size_t c = 0; c < contacts_.size(); ++c)
-    list.push_back(sphere_pair(contacts_.i[c], contacts_.j[c], rolling));
+    if (!(still(contacts_.i[c]) && still(contacts_.j[c])))
+      list.push_back(sphere_pair(contacts_.i[c], contacts_.j[c], rolling));
   for (const auto& w : walls_)
     for (int a : w.candidates) {
+      if (still(a)) continue;
       LinearInteraction s;
       s.i = a;
       s.normal = -w.normal;
@@ -70,6 +76,7 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   for (const auto& t : tools_)
     for (std::size_t c = 0; c < t.candidates.size(); ++c) {
       const int a = t.candidates[c];
+      if (still(a)) continue;
       const auto contact = t.candidate_contact(c, p.position[a], p.radius[a]);
       LinearInteraction s;
       s.i = a;
@@ -82,6 +89,7 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   // An anchor's springs act at the centre along x, y and z.
   for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
     for (int axis = 0; axis < 3; ++axis) {
+      if (still(anchors_.sphere[k])) continue;
       LinearInteraction s;
       s.i = anchors_.sphere[k];
       s.normal = Vec3::Unit(axis);
@@ -94,9 +102,8 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
 void Simulation::update_time_step() {
   double omega = element_max_frequency();
   if (options_.estimate == TimeStepEstimate::kSpectral && omega > 0.0) {
-    const auto list = linear_interactions();
-    last_spectral_ =
-        spectral_max_frequency(list, particles_.mass, particles_.inertia, particles_.fixed);
+    last_spectral_ = spectral_max_frequency(linear_interactions(), particles_.mass,
+                                            particles_.inertia, particles_.fixed);
     // Taken as a ratio to the element bound, rounded up to 1/1024: a last-bit difference in
     // the Lanczos sums then cannot change the step, so runs that Huang's scaling makes the
     // same motion (a calibration's probes at other k_n and R_n) stay so step for step, as

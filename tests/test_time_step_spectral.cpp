@@ -1,6 +1,7 @@
 // The Lanczos estimate of omega_max (kernel/time_step_spectral.hpp) against closed forms, and
 // the central difference's stability limit at the step it gives.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <numbers>
@@ -92,20 +93,71 @@ TEST(SpectralEstimate, BondedPairWithRotationMatchesTwoBodyOscillator) {
   }
 }
 
+// Held at either end, and with a spring between two held bodies beside it that must not count.
 TEST(SpectralEstimate, FixedBodyActsAsGround) {
   const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
-  LinearInteraction s;
-  s.i = 0;
-  s.j = 1;
-  s.arm_i = s.arm_j = kRadius;
-  s.k_n = kStiffness;
-  s.k_T = kStiffness;
-  const std::vector<double> mass(2, m), inertia(2, J);
-  const std::vector<unsigned char> fixed{0, 1};
-  const auto e = spectral_max_frequency({&s, 1}, mass, inertia, fixed);
-  // Against ground the tangential mode, rotation included, is the highest: k_T (1/m + r^2/J).
-  EXPECT_NEAR(e.omega / interaction_frequency(0.0, kStiffness, m, J, kRadius, 0, 0, 0), 1.0,
-              kAtMost);
+  for (const bool held_first : {false, true}) {
+    LinearInteraction s;
+    s.i = 0;
+    s.j = 1;
+    s.arm_i = s.arm_j = kRadius;
+    s.k_n = kStiffness;
+    s.k_T = kStiffness;
+    LinearInteraction between_held = s;
+    between_held.i = held_first ? 0 : 1;
+    between_held.j = 2;
+    between_held.k_n = between_held.k_T = 1e3 * kStiffness;
+    const std::vector<LinearInteraction> springs{s, between_held};
+    const std::vector<double> mass(3, m), inertia(3, J);
+    const std::vector<unsigned char> fixed{held_first, !held_first, 1};
+    const auto e = spectral_max_frequency(springs, mass, inertia, fixed);
+    // Against ground the tangential mode, rotation included, is the highest: k_T (1/m + r^2/J).
+    EXPECT_NEAR(e.omega / interaction_frequency(0.0, kStiffness, m, J, kRadius, 0, 0, 0), 1.0,
+                kAtMost)
+        << held_first;
+  }
+}
+
+// The sums are serial, so the estimate has the same bits for any number of threads and a
+// resumed run gets the step it had. (An OpenMP reduction in the dot products, tried at stop 48,
+// moved the Ritz value by two units in the last place at three threads.)
+TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
+  const int n = 14;  // 2,744 bodies, 7,644 springs
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
+  std::vector<LinearInteraction> springs;
+  std::uint64_t state = 11;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z)
+        for (int axis = 0; axis < 3; ++axis) {
+          Vec3 next(x, y, z);
+          next[axis] += 1;
+          if (next[axis] >= n) continue;
+          LinearInteraction s;
+          s.i = index(x, y, z);
+          s.j = index(int(next.x()), int(next.y()), int(next.z()));
+          s.normal = Vec3::Unit(axis);
+          s.arm_i = s.arm_j = kRadius;
+          s.k_n = kStiffness * (1.0 + unit_interval(splitmix64(state)));
+          state += 0x9e3779b97f4a7c15ULL;
+          s.k_T = 0.4 * s.k_n;
+          s.k_roll = axis == 2 ? 0.1 * s.k_T * kRadius * kRadius : 0.0;
+          springs.push_back(s);
+        }
+  const std::vector<double> mass(n * n * n, m), inertia(n * n * n, J);
+  const int threads = omp_get_max_threads();
+  std::vector<SpectralEstimate> e;
+  for (const int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    e.push_back(spectral_max_frequency(springs, mass, inertia, {}));
+  }
+  omp_set_num_threads(threads);
+  for (std::size_t k = 1; k < e.size(); ++k) {
+    EXPECT_EQ(e[k].omega, e[0].omega) << k + 1 << " threads";
+    EXPECT_EQ(e[k].ritz, e[0].ritz);
+    EXPECT_EQ(e[k].iterations, e[0].iterations);
+  }
 }
 
 TEST(SpectralEstimate, RollingSpringStiffensTheRotation) {
