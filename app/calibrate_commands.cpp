@@ -195,17 +195,16 @@ int run_verify(const CommandLine& cl) {
   const AchievedChange change =
       params.verified.E.n > 0 ? achieved_change(params.verify_seeds, params.verified, seeds, a)
                               : AchievedChange{};
-  const bool shares_packings = change.E.pairs > 0 || change.sigma_c.pairs > 0;
   // The file's fitting packings: their count sets the fit's share of the error; the scatter
-  // pools the rerun's and the file's own verification values (same micro-parameters) where the
-  // rerun ran other packings than those.
+  // pools the rerun's and the file's own verification values (same micro-parameters). Where
+  // the rerun shares packings with the file those enter twice, a small bias; left out, a rerun
+  // of two packings judged its miss by one degree of freedom ("-48 standard errors", stop 48).
   Achieved fitted;
   for (Statistic* s : {&fitted.E, &fitted.nu, &fitted.sigma_c, &fitted.sigma_t})
     s->n = static_cast<int>(params.fit_seeds.size());
   if (!params.fit_elastic_seeds.empty())
     fitted.E.n = fitted.nu.n = static_cast<int>(params.fit_elastic_seeds.size());
-  const AchievedNoise noise =
-      achieved_noise(params.target, fitted, a, shares_packings ? nullptr : &params.verified);
+  const AchievedNoise noise = achieved_noise(params.target, fitted, a, &params.verified);
   io::write_file_atomically(output, verify_report_yaml(params, a, seeds, within,
                                                        setup.dimensionless_rate, change, noise));
   std::printf("%s: %s on %zu fresh packings at dimensionless rate %g (the file's: %g)\n",

@@ -57,6 +57,16 @@ TEST_P(ShippedParams, ReproducesItsVerification) {
     const YAML::Node stored = YAML::LoadFile(entry.path().string())["achieved"];
     const YAML::Node rerun_report = YAML::LoadFile(report.string());
     const YAML::Node rerun = rerun_report["achieved"];
+    // One rerun packing has no scatter of its own: the noise check takes the file's.
+    for (const char* key : {"sigma_c", "sigma_t"}) {
+      const double file_scatter =
+          std::stod(stored[key]["std"].as<std::string>()) /
+          std::stod(YAML::LoadFile(entry.path().string())["target"][key].as<std::string>());
+      ASSERT_TRUE(rerun_report["noise"][key]) << entry.path() << " " << key;
+      EXPECT_NEAR(rerun_report["noise"][key]["scatter"].as<double>(), file_scatter,
+                  1e-6 * file_scatter)
+          << entry.path() << " " << key;
+    }
     // The report pairs the rerun packing with the file's own value of it.
     const YAML::Node change = rerun_report["change_against_file"];
     ASSERT_TRUE(change) << entry.path();
