@@ -34,8 +34,9 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   const auto& p = particles_;
   const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
   // Pairs of two held spheres have no mode. Sleepers count as moving: they wake between
-  // builds, and estimating again at each wake cost more than it saved (docs/performance.md).
-  auto still = [&](int a) { return p.fixed[a] != 0; };
+  // builds, and estimating again at each wake cost more than it saved (docs/cutting.md,
+  // "Stop 48").
+  auto held = [&](int a) { return p.fixed[a] != 0; };
   std::vector<LinearInteraction> list;
   list.reserve(intact_bonds_ + contacts_.size());
   auto sphere_pair = [&](int i, int j, double k_roll_factor) {
@@ -54,17 +55,17 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
     return s;
   };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b] && !(still(bonds_.i[b]) && still(bonds_.j[b])))
+    if (bond_intact_[b] && !(held(bonds_.i[b]) && held(bonds_.j[b])))
       list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], 0.0));
   // Every listed pair counts, touching or not: one that closes before the next build must not
   // find the step too long. That makes the estimate an upper bound over the list's contacts.
   const double rolling = options_.rolling_friction > 0.0 ? 1.0 : 0.0;
   for (std::size_t c = 0; c < contacts_.size(); ++c)
-    if (!(still(contacts_.i[c]) && still(contacts_.j[c])))
+    if (!(held(contacts_.i[c]) && held(contacts_.j[c])))
       list.push_back(sphere_pair(contacts_.i[c], contacts_.j[c], rolling));
   for (const auto& w : walls_)
     for (int a : w.candidates) {
-      if (still(a)) continue;
+      if (held(a)) continue;
       LinearInteraction s;
       s.i = a;
       s.normal = -w.normal;
@@ -76,7 +77,7 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   for (const auto& t : tools_)
     for (std::size_t c = 0; c < t.candidates.size(); ++c) {
       const int a = t.candidates[c];
-      if (still(a)) continue;
+      if (held(a)) continue;
       const auto contact = t.candidate_contact(c, p.position[a], p.radius[a]);
       LinearInteraction s;
       s.i = a;
@@ -89,7 +90,7 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   // An anchor's springs act at the centre along x, y and z.
   for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
     for (int axis = 0; axis < 3; ++axis) {
-      if (still(anchors_.sphere[k])) continue;
+      if (held(anchors_.sphere[k])) continue;
       LinearInteraction s;
       s.i = anchors_.sphere[k];
       s.normal = Vec3::Unit(axis);
