@@ -199,13 +199,15 @@ namespace {
 
 // A bonded simple-cubic lattice of n^3 spheres, every axis neighbour bonded, random velocities.
 // With k_T -> 0 it is three families of independent chains along x, y and z.
-Simulation make_lattice(int n, SimulationOptions o) {
+// Spheres with x < held_layers are held.
+Simulation make_lattice(int n, SimulationOptions o, int held_layers = 0) {
   Particles p;
   std::uint64_t state = 5;
   for (int x = 0; x < n; ++x)
     for (int y = 0; y < n; ++y)
       for (int z = 0; z < n; ++z) {
         p.add(2.0 * kRadius * Vec3(x, y, z), kRadius, kDensity);
+        p.fixed.back() = x < held_layers ? 1 : 0;
         for (int c = 0; c < 3; ++c) {
           p.velocity.back()[c] = 1e-3 * (unit_interval(splitmix64(state)) - 0.5);
           state += 0x9e3779b97f4a7c15ULL;
@@ -261,6 +263,23 @@ TEST(SpectralEstimate, LatticeMatchesItsChainsAndTheElementBoundIsAbove) {
   auto element = make_lattice(n, lattice_options(TimeStepEstimate::kElement));
   element.step();
   EXPECT_GT(2.0 / element.critical_time_step(), omega);
+}
+
+// A held layer's own bonds are left out of the system (they have no mode), and holding
+// spheres can only lower omega_max (Cauchy interlacing).
+TEST(SpectralEstimate, HeldLayerLeavesItsOwnPairsOutAndLowersTheTopMode) {
+  auto held = make_lattice(6, lattice_options(TimeStepEstimate::kSpectral), 1);
+  held.step();
+  const auto& fixed = held.particles().fixed;
+  int touching_held = 0;
+  for (const auto& s : held.linear_interactions()) {
+    ASSERT_FALSE(s.j >= 0 && fixed[s.i] && fixed[s.j]) << s.i << " " << s.j;
+    touching_held += s.j >= 0 && (fixed[s.i] || fixed[s.j]);
+  }
+  EXPECT_GE(touching_held, 36);  // the bonds from the held layer into the block stay
+  auto free = make_lattice(6, lattice_options(TimeStepEstimate::kSpectral));
+  free.step();
+  EXPECT_LE(held.spectral_estimate().omega, free.spectral_estimate().omega * (1.0 + kAtMost));
 }
 
 // The step the estimate gives is the stability limit itself: a little below it the lattice
