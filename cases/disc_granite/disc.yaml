@@ -27,4 +27,5 @@ motion:
   speed: 2 m/s
   passes: 2
   spacing: 60 mm
+time_step: {estimate: spectral}  # Lanczos estimate, about 1.7x the element bound's step (docs/cutting.md, "Stop 49")
 output: {snapshots: 8, samples: 1000}

@@ -26,4 +26,5 @@ motion:
   tilt_angle: 0 deg
   steady_from: 0.35     # the deepest part of the groove
   steady_to: 0.65
+time_step: {estimate: spectral}  # Lanczos estimate, about 1.7x the element bound's step (docs/cutting.md, "Stop 49")
 output: {snapshots: 8, samples: 1000}
