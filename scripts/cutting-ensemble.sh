@@ -14,6 +14,8 @@
 #   CASE (a case file relative to the repository, e.g. cases/pick_sandstone/pick.yaml, the drum
 #   cut) replaces the linear cut.
 #   EXTRA (overrides for every variant, e.g. "--set motion.depth=4mm"; no spaces inside values).
+#   The cases step at the spectral estimate since stop 49; ensembles of earlier stops were cut
+#   with the element bound, and EXTRA="--set time_step.estimate=element" reproduces them.
 #   FIRST_SEED (default 1): the packings are FIRST_SEED .. FIRST_SEED + SEEDS - 1, so that an
 #   ensemble can be extended into the same folder; the CSV and the means cover every cut there.
 # Writes OUTPUT_FOLDER/ensemble.csv (one row per cut in the folder, whichever call made it: forces, wall time, how far the damage

@@ -21,6 +21,9 @@
 #   DISC_EXTRA="--set tool.stiffness_ratio=1" reproduces them. Set the radius through
 #   DISC_RADII or SPACING_RADIUS, not DISC_EXTRA: a rock.radius there would win (a key set
 #   twice takes the last value) while the folders and tables still named the other radius.
+# PICK_EXTRA (overrides for every pick cut). Both cases step at the spectral estimate since
+#   stop 49; the trend tables before it were cut with the element bound, so PICK_EXTRA and
+#   DISC_EXTRA="--set time_step.estimate=element" reproduce them.
 # The point the three pick studies share (8 mm, 50 deg, 2 mm) is cut once, in OUT/base.
 # usage: [STUDIES="depth attack resolution depth_radii spacing disc_resolution"] [SEEDS=4] [DISC_SEEDS=3]
 #        cutting-trend-ensembles.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [JOBS]
@@ -46,7 +49,7 @@ pick_folder() {
 }
 run_pick() {  # depth attack radius
   [[ ${COLLECT_ONLY:-0} == 1 ]] && return 0
-  local extra=""
+  local extra="${PICK_EXTRA:-}"
   [[ $1 != 8 ]] && extra+=" --set motion.depth=$1mm"
   [[ $2 != 50 ]] && extra+=" --set motion.attack_angle=$2deg"
   [[ $3 != 2 ]] && extra+=" --set rock.radius=$3mm"
