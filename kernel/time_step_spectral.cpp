@@ -1,9 +1,13 @@
 #include "kernel/time_step_spectral.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "kernel/splitmix64.hpp"
@@ -24,54 +28,135 @@ bool SpectralOptions::IsValid(std::string* error) const {
 
 namespace {
 
-// A vector of the system: translations of every body, then rotations.
+// Systems this small are estimated on one thread: a parallel loop's start costs more.
+constexpr long kParallelFrom = 2048;
+
+// A vector of the system over the moving bodies (in body order): translations, then rotations.
 struct Motion {
   std::vector<Vec3> u, theta;
   explicit Motion(std::size_t n) : u(n, Vec3::Zero()), theta(n, Vec3::Zero()) {}
+  // Serial and in body order: an OpenMP reduction moved the Ritz value by two units in the
+  // last place at three threads (stop 48), and a resumed run must get the step it had.
   double dot(const Motion& o) const {
     double s = 0.0;
     for (std::size_t a = 0; a < u.size(); ++a) s += u[a].dot(o.u[a]) + theta[a].dot(o.theta[a]);
     return s;
   }
   void add(double f, const Motion& o) {
-    for (std::size_t a = 0; a < u.size(); ++a) {
+    const long n = static_cast<long>(u.size());
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+    for (long a = 0; a < n; ++a) {
       u[a] += f * o.u[a];
       theta[a] += f * o.theta[a];
     }
   }
   void scale(double f) {
-    for (std::size_t a = 0; a < u.size(); ++a) {
+    const long n = static_cast<long>(u.size());
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+    for (long a = 0; a < n; ++a) {
       u[a] *= f;
       theta[a] *= f;
     }
   }
 };
 
-// K v over the interactions: each spring's force on its contact point, and the moments about
-// the centres at their arms. Serial, so the sum and the estimate do not depend on threads.
-void apply_stiffness(std::span<const LinearInteraction> springs, const Motion& v, Motion& out) {
-  for (auto& x : out.u) x.setZero();
-  for (auto& x : out.theta) x.setZero();
-  for (const auto& s : springs) {
-    const bool body_j = s.j >= 0;
-    const Vec3 uj = body_j ? v.u[s.j] : Vec3::Zero();
-    const Vec3 tj = body_j ? v.theta[s.j] : Vec3::Zero();
-    const Vec3& n = s.normal;
-    const Vec3 d = uj - v.u[s.i] - (s.arm_i * v.theta[s.i] + s.arm_j * tj).cross(n);
-    const double dn = n.dot(d);
-    const Vec3 g = s.k_n * dn * n + s.k_T * (d - dn * n);
-    const Vec3 lever = g.cross(n);
-    out.u[s.i] -= g;
-    out.theta[s.i] += s.arm_i * lever;
-    Vec3 roll = Vec3::Zero();
-    if (s.k_roll > 0.0) {
-      const Vec3 relative = v.theta[s.i] - tj;
-      roll = s.k_roll * (relative - relative.dot(n) * n);
-      out.theta[s.i] += roll;
+// The springs' ends among the moving bodies, and the bodies split into contiguous chunks,
+// one a thread, each with the springs that reach it in spring order. Held bodies do not move,
+// so they leave the vectors: their entries were zeros.
+struct Incidence {
+  std::vector<double> s_u, s_theta;     // M^-1/2 of each moving body [kg^-1/2], [(kg m^2)^-1/2]
+  std::vector<int> end_i, end_j;        // per spring: the moving body, or -1 (ground or held)
+  std::vector<int> chunk_start;         // chunk c holds bodies [chunk_start[c], chunk_start[c + 1])
+  std::vector<std::vector<int>> reach;  // per chunk (when there are several): its springs
+};
+
+Incidence build_incidence(std::span<const LinearInteraction> springs, std::span<const double> mass,
+                          std::span<const double> inertia, std::span<const unsigned char> fixed) {
+  Incidence x;
+  std::vector<int> moving_index(mass.size(), -1);
+  for (std::size_t a = 0; a < mass.size(); ++a) {
+    if (!fixed.empty() && fixed[a]) continue;
+    moving_index[a] = static_cast<int>(x.s_u.size());
+    x.s_u.push_back(1.0 / std::sqrt(mass[a]));
+    x.s_theta.push_back(1.0 / std::sqrt(inertia[a]));
+  }
+  x.end_i.resize(springs.size());
+  x.end_j.resize(springs.size());
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    x.end_i[k] = moving_index[springs[k].i];
+    x.end_j[k] = springs[k].j >= 0 ? moving_index[springs[k].j] : -1;
+  }
+  const long n = static_cast<long>(x.s_u.size());
+  const bool parallel = static_cast<long>(springs.size()) > kParallelFrom;
+  const int chunks = parallel ? std::max(1, omp_get_max_threads()) : 1;
+  for (int c = 0; c <= chunks; ++c) x.chunk_start.push_back(static_cast<int>(n * c / chunks));
+  if (chunks == 1) return x;
+  auto chunk_of = [&](int body) {
+    return static_cast<int>(std::upper_bound(x.chunk_start.begin(), x.chunk_start.end(), body) -
+                            x.chunk_start.begin()) -
+           1;
+  };
+  x.reach.resize(chunks);
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    const int ci = x.end_i[k] >= 0 ? chunk_of(x.end_i[k]) : -1;
+    const int cj = x.end_j[k] >= 0 ? chunk_of(x.end_j[k]) : -1;
+    if (ci >= 0) x.reach[ci].push_back(static_cast<int>(k));
+    if (cj >= 0 && cj != ci) x.reach[cj].push_back(static_cast<int>(k));
+  }
+  return x;
+}
+
+// w = S K S v - beta previous, S = M^-1/2. K v sums each spring's force on its contact point
+// and the moments about the centres at their arms. Each chunk adds to its own bodies only, in
+// spring order (a spring between two chunks is computed by both), so every body's sum has
+// the bits of the serial loop over the springs for any number of threads.
+void apply_system(std::span<const LinearInteraction> springs, const Incidence& x, const Motion& v,
+                  double beta, const Motion& previous, Motion& w) {
+  const int chunks = static_cast<int>(x.chunk_start.size()) - 1;
+#pragma omp parallel for schedule(static, 1) if (chunks > 1)
+  for (int c = 0; c < chunks; ++c) {
+    const int lo = x.chunk_start[c], hi = x.chunk_start[c + 1];
+    for (int a = lo; a < hi; ++a) {
+      w.u[a].setZero();
+      w.theta[a].setZero();
     }
-    if (!body_j) continue;
-    out.u[s.j] += g;
-    out.theta[s.j] += s.arm_j * lever - roll;
+    auto add_spring = [&](std::size_t k) {
+      const auto& s = springs[k];
+      const int i = x.end_i[k], j = x.end_j[k];
+      const Vec3 ui = i >= 0 ? Vec3(v.u[i] * x.s_u[i]) : Vec3::Zero();
+      const Vec3 ti = i >= 0 ? Vec3(v.theta[i] * x.s_theta[i]) : Vec3::Zero();
+      const Vec3 uj = j >= 0 ? Vec3(v.u[j] * x.s_u[j]) : Vec3::Zero();
+      const Vec3 tj = j >= 0 ? Vec3(v.theta[j] * x.s_theta[j]) : Vec3::Zero();
+      const Vec3& n = s.normal;
+      const Vec3 d = uj - ui - (s.arm_i * ti + s.arm_j * tj).cross(n);
+      const double dn = n.dot(d);
+      const Vec3 g = s.k_n * dn * n + s.k_T * (d - dn * n);
+      const Vec3 lever = g.cross(n);
+      const bool own_i = i >= lo && i < hi, own_j = j >= lo && j < hi;
+      if (own_i) {
+        w.u[i] -= g;
+        w.theta[i] += s.arm_i * lever;
+      }
+      Vec3 roll = Vec3::Zero();
+      if (s.k_roll > 0.0) {
+        const Vec3 relative = ti - tj;
+        roll = s.k_roll * (relative - relative.dot(n) * n);
+        if (own_i) w.theta[i] += roll;
+      }
+      if (!own_j) return;
+      w.u[j] += g;
+      w.theta[j] += s.arm_j * lever - roll;
+    };
+    if (chunks == 1)
+      for (std::size_t k = 0; k < springs.size(); ++k) add_spring(k);
+    else
+      for (const int k : x.reach[c]) add_spring(static_cast<std::size_t>(k));
+    for (int a = lo; a < hi; ++a) {
+      w.u[a] *= x.s_u[a];
+      w.theta[a] *= x.s_theta[a];
+      w.u[a] += -beta * previous.u[a];
+      w.theta[a] += -beta * previous.theta[a];
+    }
   }
 }
 
@@ -84,31 +169,19 @@ SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> sprin
                                         const SpectralOptions& options) {
   if (std::string error; !options.IsValid(&error))
     throw std::invalid_argument("spectral_max_frequency: " + error);
-  const std::size_t n = mass.size();
-  // The symmetric form S K S, S = M^-1/2 (0 for a fixed body), has the eigenvalues of M^-1 K.
-  std::vector<double> s_u(n), s_theta(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const bool held = !fixed.empty() && fixed[a];
-    s_u[a] = held ? 0.0 : 1.0 / std::sqrt(mass[a]);
-    s_theta[a] = held ? 0.0 : 1.0 / std::sqrt(inertia[a]);
-  }
-  auto scale_by_s = [&](Motion& v) {
-    for (std::size_t a = 0; a < n; ++a) {
-      v.u[a] *= s_u[a];
-      v.theta[a] *= s_theta[a];
-    }
-  };
-  Motion q(n), previous(n), w(n), scaled(n);
+  const Incidence x = build_incidence(springs, mass, inertia, fixed);
+  const std::size_t n = x.s_u.size();
+  Motion q(n), previous(n), w(n);
   std::uint64_t state = options.seed * 0x2545F4914F6CDD1DULL + 7;
   auto uniform = [&] {
-    const double x = 2.0 * unit_interval(splitmix64(state)) - 1.0;
+    const double value = 2.0 * unit_interval(splitmix64(state)) - 1.0;
     state += 0x9e3779b97f4a7c15ULL;
-    return x;
+    return value;
   };
   for (std::size_t a = 0; a < n; ++a)
     for (int c = 0; c < 3; ++c) {
-      q.u[a][c] = s_u[a] > 0.0 ? uniform() : 0.0;
-      q.theta[a][c] = s_theta[a] > 0.0 ? uniform() : 0.0;
+      q.u[a][c] = uniform();
+      q.theta[a][c] = uniform();
     }
   SpectralEstimate e;
   const double start = std::sqrt(q.dot(q));
@@ -119,11 +192,7 @@ SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> sprin
   std::vector<double> alpha, beta;
   double beta_previous = 0.0;
   for (int k = 0; k < options.max_iterations; ++k) {
-    scaled = q;
-    scale_by_s(scaled);
-    apply_stiffness(springs, scaled, w);
-    scale_by_s(w);
-    w.add(-beta_previous, previous);
+    apply_system(springs, x, q, beta_previous, previous, w);
     alpha.push_back(q.dot(w));
     w.add(-alpha.back(), q);
     beta.push_back(std::sqrt(w.dot(w)));
@@ -141,8 +210,8 @@ SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> sprin
     }
     e.iterations = k + 1;
     if (beta.back() <= 0.0 || (k >= 3 && e.residual <= options.tolerance * e.ritz)) break;
-    previous = q;
-    q = w;
+    std::swap(previous, q);
+    std::swap(q, w);
     q.scale(1.0 / beta.back());
     beta_previous = beta.back();
   }

@@ -118,11 +118,12 @@ TEST(SpectralEstimate, FixedBodyActsAsGround) {
   }
 }
 
-// The sums are serial, so the estimate has the same bits for any number of threads and a
-// resumed run gets the step it had. (An OpenMP reduction in the dot products, tried at stop 48,
-// moved the Ritz value by two units in the last place at three threads.)
+// Each body sums its springs in spring order and the dot products are serial, so the estimate
+// has the same bits for any number of threads and a resumed run gets the step it had. (An
+// OpenMP reduction in the dot products, tried at stop 48, moved the Ritz value by two units in
+// the last place at three threads.) A held layer and springs to ground test the chunks' ends.
 TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
-  const int n = 14;  // 2,744 bodies, 7,644 springs
+  const int n = 14;  // 2,744 bodies, 8,204 springs
   const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
   auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
   std::vector<LinearInteraction> springs;
@@ -144,13 +145,20 @@ TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
           s.k_T = 0.4 * s.k_n;
           s.k_roll = axis == 2 ? 0.1 * s.k_T * kRadius * kRadius : 0.0;
           springs.push_back(s);
+          if (x > 0) continue;
+          s.j = -1;
+          s.normal = -Vec3::UnitX();
+          springs.push_back(s);
         }
   const std::vector<double> mass(n * n * n, m), inertia(n * n * n, J);
+  std::vector<unsigned char> fixed(n * n * n, 0);
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y) fixed[index(x, y, 0)] = 1;
   const int threads = omp_get_max_threads();
   std::vector<SpectralEstimate> e;
-  for (const int t : {1, 2, 3}) {
+  for (const int t : {1, 2, 3, 5}) {
     omp_set_num_threads(t);
-    e.push_back(spectral_max_frequency(springs, mass, inertia, {}));
+    e.push_back(spectral_max_frequency(springs, mass, inertia, fixed));
   }
   omp_set_num_threads(threads);
   for (std::size_t k = 1; k < e.size(); ++k) {
