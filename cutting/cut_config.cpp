@@ -288,8 +288,9 @@ CutConfig read_cut_config(const ConfigNode& root) {
   neighbor.allow_keys({"skin"});
   c.skin = neighbor.number("skin", Range{0.0, 2.0, true, false}, 0.3);
   const ConfigNode step = root.section("time_step");
-  step.allow_keys({"estimate"});
+  step.allow_keys({"estimate", "spectral_interval"});
   c.rock.time_step_estimate = calibrate::read_time_step_estimate(step, c.rock.time_step_estimate);
+  c.rock.spectral_interval = static_cast<int>(step.integer("spectral_interval", 1, 1000, 1));
   return c;
 }
 

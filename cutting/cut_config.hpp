@@ -27,6 +27,9 @@ struct RockConfig {
   /// The calibration's (element for a file without time_step.estimate, or inline material);
   /// a case's time_step.estimate overrides it.
   kernel::TimeStepEstimate time_step_estimate = kernel::TimeStepEstimate::kElement;
+  /// time_step.spectral_interval: neighbour builds per Lanczos estimate with the spectral
+  /// estimate (kernel::SimulationOptions::spectral_interval) [-].
+  int spectral_interval = 1;
   /// The rock's strengths for the analytical models [Pa]: the calibrated specimens' verified
   /// means (what this DEM rock really has) and the laboratory targets; 0 where unknown.
   double sigma_c = 0, sigma_t = 0, target_sigma_c = 0, target_sigma_t = 0;

@@ -289,7 +289,10 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << "particle_steps_per_second" << YAML::Value
     << (r.wall_seconds > 0 ? r.particles * static_cast<double>(r.steps) / r.wall_seconds : 0.0)
     << YAML::Key << "mean_awake_fraction" << YAML::Value << r.mean_awake_fraction << YAML::Key
-    << "threads" << YAML::Value << info.threads << YAML::EndMap;
+    << "threads" << YAML::Value << info.threads << YAML::Key << "spectral_estimates" << YAML::Value
+    << r.spectral.estimates << YAML::Key << "spectral_ratio" << YAML::Value << YAML::Flow
+    << YAML::BeginSeq << r.spectral.ratio_min << r.spectral.ratio_max << YAML::EndSeq
+    << YAML::EndMap;
   const auto& t = r.pass_seconds;
   y << YAML::Key << "pass_seconds" << YAML::Value << YAML::Flow << YAML::BeginMap;
   for (const auto& [key, value] : {std::pair{"rebuild", t.rebuild},

@@ -411,6 +411,7 @@ CutResult run_cut(const CutConfig& c, const CutRunFiles& files) {
                                  scene.bottom_layer);
   r.mean_awake_fraction = st.awake_samples ? st.awake_sum / st.awake_samples : 1.0;
   r.pass_seconds = sim.pass_seconds();
+  r.spectral = sim.spectral_record();
   r.loop_seconds = seconds_since(run_start);
   const double work = sim.tool(scene.tool).work;
   r.deepest_tool_overlap = sim.tool(scene.tool).deepest_overlap;

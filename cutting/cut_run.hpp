@@ -59,6 +59,9 @@ struct CutResult {
   double dt = 0, dt_critical = 0;
   double wall_seconds = 0, setup_seconds = 0;
   double mean_awake_fraction = 1.0;  ///< average over the run [-]
+  /// Lanczos estimates of the time step this invocation, and their ratios to the element
+  /// bound (0 with another estimate).
+  kernel::Simulation::SpectralRecord spectral;
   /// Wall time in each kernel pass, and of the whole stepping loop, this invocation only
   /// (not before a restart) [s].
   kernel::PassSeconds pass_seconds;

@@ -91,6 +91,7 @@ CutScene make_cut_scene(const CutConfig& c) {
   o.local_damping = c.rock.local_damping;
   o.time_step_safety = c.rock.time_step_safety;
   o.estimate = c.rock.time_step_estimate;
+  o.spectral_interval = c.rock.spectral_interval;
   double r_min = packing.radius[0];
   for (double r : packing.radius) r_min = std::min(r_min, r);
   o.skin = c.skin * r_min;

@@ -191,6 +191,13 @@ class Simulation {
   double critical_time_step() const { return dt_critical_; }  ///< latest dt_cr estimate [s]
   /// The latest Lanczos estimate, when options.estimate is kSpectral (zeros otherwise).
   const SpectralEstimate& spectral_estimate() const { return last_spectral_; }
+  /// The Lanczos estimates this object made (a restored run counts from the restore), and the
+  /// range of their ratios to the element bound (the factor applied to it) [-].
+  struct SpectralRecord {
+    long estimates = 0;
+    double ratio_min = 0.0, ratio_max = 0.0;
+  };
+  const SpectralRecord& spectral_record() const { return spectral_record_; }
   /// The assembled linear system of the current lists (kernel/time_step_spectral.hpp),
   /// without the pairs whose two ends are held and the boundaries' springs on held spheres.
   std::vector<LinearInteraction> linear_interactions() const;
@@ -229,6 +236,7 @@ class Simulation {
   /// sum, and broken bonds within a skin of their rest length.
   std::vector<std::pair<int, int>> contact_candidates() const;
   void update_time_step();
+  void estimate_spectral_ratio(double element_omega);  // Lanczos; sets spectral_ratio_
   /// omega_max by the element (or pair) estimate over the current lists [rad/s].
   double element_max_frequency() const;
   /// Each sphere's entries in `pairs` (pair index x 2 + side); with `keep`, only the pairs
@@ -323,6 +331,9 @@ class Simulation {
   double dt_ = 0.0;
   double dt_critical_ = 0.0;
   SpectralEstimate last_spectral_;
+  double spectral_ratio_ = 0.0;    // applied to the element bound; 0 before the first estimate
+  int builds_since_spectral_ = 0;  // neighbour builds that reused spectral_ratio_
+  SpectralRecord spectral_record_;
   double time_ = 0.0;
   long steps_ = 0;
   int rebuilds_ = 0;

@@ -48,6 +48,8 @@ bool SimulationOptions::IsValid(std::string* error) const {
                viscous_damping, error) &&
          check(time_step_safety > 0.0 && time_step_safety <= 10.0, "time_step_safety", "(0, 10]",
                time_step_safety, error) &&
+         check(spectral_interval >= 1 && spectral_interval <= 1000, "spectral_interval",
+               "[1, 1000]", spectral_interval, error) &&
          check(fixed_time_step >= 0.0 && std::isfinite(fixed_time_step), "fixed_time_step",
                "[0, inf) s", fixed_time_step, error) &&
          check(skin >= 0.0 && std::isfinite(skin), "skin", "[0, inf) m", skin, error);

@@ -42,6 +42,11 @@ struct SimulationOptions {
   double time_step_safety =
       0.9;  ///< dt = safety * dt_cr (damping included), (0, 10]; > 1 only for studies [-]
   TimeStepEstimate estimate = TimeStepEstimate::kElement;
+  /// With kSpectral: neighbour builds per Lanczos estimate, [1, 1000] [-]. Between estimates
+  /// the last estimate's ratio to the element bound is kept and applied to the bound of each
+  /// build. 1 (default) estimates at every build. The ratio a run met is in its result
+  /// (Simulation::spectral_record), so a longer interval can be checked against it.
+  int spectral_interval = 1;
   double fixed_time_step = 0.0;    ///< if > 0, used instead of the estimate (stability studies) [s]
   double skin = 0.0;               ///< Verlet skin [m]; 0 means 0.3 x the smallest radius
   bool track_orientation = false;  ///< integrate quaternions as well as the rotation vector

@@ -156,6 +156,8 @@ void Simulation::visit_state(StateVisitor& v) {
   v.value("max_displacement", max_displacement_);
   v.value("dt", dt_);
   v.value("dt_critical", dt_critical_);
+  v.value("spectral_ratio", spectral_ratio_);
+  v.value("builds_since_spectral", builds_since_spectral_);
   v.value("time", time_);
   v.value("steps", steps_);
   v.value("rebuilds", rebuilds_);

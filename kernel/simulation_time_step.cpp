@@ -1,4 +1,5 @@
 // The critical time step of a simulation, re-estimated at every neighbour build.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -100,17 +101,27 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
   return list;
 }
 
+void Simulation::estimate_spectral_ratio(double element_omega) {
+  last_spectral_ = spectral_max_frequency(linear_interactions(), particles_.mass,
+                                          particles_.inertia, particles_.fixed);
+  // Taken as a ratio to the element bound, rounded up to 1/1024: a last-bit difference in the
+  // Lanczos sums then cannot change the step, so runs that Huang's scaling makes the same
+  // motion (a calibration's probes at other k_n and R_n) stay so step for step, as with the
+  // bound alone (Scaling.StrengthsScaleAtAFixedBreakingStretch).
+  spectral_ratio_ = std::ceil(last_spectral_.omega / element_omega * 1024.0) / 1024.0;
+  builds_since_spectral_ = 0;
+  auto& r = spectral_record_;
+  r.ratio_min = r.estimates == 0 ? spectral_ratio_ : std::min(r.ratio_min, spectral_ratio_);
+  r.ratio_max = std::max(r.ratio_max, spectral_ratio_);
+  ++r.estimates;
+}
+
 void Simulation::update_time_step() {
   double omega = element_max_frequency();
   if (options_.estimate == TimeStepEstimate::kSpectral && omega > 0.0) {
-    last_spectral_ = spectral_max_frequency(linear_interactions(), particles_.mass,
-                                            particles_.inertia, particles_.fixed);
-    // Taken as a ratio to the element bound, rounded up to 1/1024: a last-bit difference in
-    // the Lanczos sums then cannot change the step, so runs that Huang's scaling makes the
-    // same motion (a calibration's probes at other k_n and R_n) stay so step for step, as
-    // with the bound alone (Scaling.StrengthsScaleAtAFixedBreakingStretch).
-    const double ratio = std::ceil(last_spectral_.omega / omega * 1024.0) / 1024.0;
-    omega *= ratio;
+    if (spectral_ratio_ <= 0.0 || ++builds_since_spectral_ >= options_.spectral_interval)
+      estimate_spectral_ratio(omega);
+    omega *= spectral_ratio_;
   }
   // The anchors' dashpots do not lower it: they act on the implicit velocity at t
   // (apply_anchors), which keeps the central difference's limit 2 / omega.

@@ -107,21 +107,33 @@ INSTANTIATE_TEST_SUITE_P(Layers, RestartBoundary, ::testing::Values(false, true)
                          [](const auto& info) { return info.param ? "absorbing" : "held"; });
 
 // The spectral step is a function of the state at each neighbour build and nothing else, so a
-// restored run steps exactly as the uninterrupted one.
-TEST(Restart, SpectralTimeStepContinuesBitForBit) {
-  const auto dir = ts::scratch("restart-spectral");
-  const auto config = case_config(dir / "case.yaml", false, "time_step: {estimate: spectral}\n");
+// restored run steps exactly as the uninterrupted one; with a longer interval the reused ratio
+// and the builds since the estimate are part of the state (checkpoints fall inside intervals).
+class RestartSpectral : public ::testing::TestWithParam<int> {};
+
+TEST_P(RestartSpectral, TimeStepContinuesBitForBit) {
+  const int interval = GetParam();
+  const auto dir = ts::scratch("restart-spectral-" + std::to_string(interval));
+  const auto config = case_config(
+      dir / "case.yaml", false,
+      "time_step: {estimate: spectral, spectral_interval: " + std::to_string(interval) + "}\n");
   ASSERT_EQ(config.rock.time_step_estimate, kernel::TimeStepEstimate::kSpectral);
+  ASSERT_EQ(config.rock.spectral_interval, interval);
   cutting::CutRunFiles files;
   files.checkpoint = (dir / "checkpoint.h5").string();
   files.input_hash = "same";
   const auto whole = cutting::run_cut(config, files);
+  // A ratio that never changed would give the same steps whether or not it was restored.
+  ASSERT_LT(whole.spectral.ratio_min, whole.spectral.ratio_max);
   files.restart = files.checkpoint;
   files.checkpoint = (dir / "again.h5").string();
   const auto continued = cutting::run_cut(config, files);
   EXPECT_TRUE(continued.restarted);
+  EXPECT_LT(continued.spectral.estimates, whole.spectral.estimates) << "counted from the restore";
   expect_same(whole, continued);
 }
+
+INSTANTIATE_TEST_SUITE_P(Interval, RestartSpectral, ::testing::Values(1, 7));
 
 TEST(Restart, CutKilledWithSigkillAndRestartedWritesTheSameForces) {
   const auto dir = ts::scratch("restart-kill");

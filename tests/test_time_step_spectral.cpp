@@ -7,10 +7,12 @@
 #include <numbers>
 #include <vector>
 
+#include "io/checkpoint_file.hpp"
 #include "kernel/simulation.hpp"
 #include "kernel/splitmix64.hpp"
 #include "kernel/time_step.hpp"
 #include "kernel/time_step_spectral.hpp"
+#include "test_helpers.hpp"
 
 using namespace rockdem::kernel;
 
@@ -295,4 +297,51 @@ TEST(SpectralEstimate, HeldLayerLeavesItsOwnPairsOutAndLowersTheTopMode) {
 TEST(SpectralEstimate, ItsStepIsTheStabilityLimit) {
   EXPECT_LT(lattice_speed_after(0.97, 20000), 1e-2);  // started below 1e-3 m/s
   EXPECT_GT(lattice_speed_after(1.05, 20000), 1.0);
+}
+
+// With an interval the Lanczos runs at every k-th neighbour build, and between them the last
+// ratio is applied to each build's element bound: on a lattice whose ratio does not change
+// the steps are those of an estimate at every build.
+TEST(SpectralEstimate, IntervalReusesTheRatioBetweenEstimates) {
+  auto o = lattice_options(TimeStepEstimate::kSpectral);
+  o.always_rebuild = true;  // a build at every step
+  auto every = make_lattice(6, o);
+  o.spectral_interval = 5;
+  auto fifth = make_lattice(6, o);
+  every.run(23);
+  fifth.run(23);
+  EXPECT_EQ(every.spectral_record().estimates, every.rebuilds());
+  EXPECT_EQ(fifth.spectral_record().estimates, (fifth.rebuilds() + 4) / 5);
+  EXPECT_EQ(fifth.spectral_record().ratio_min, every.spectral_record().ratio_max);
+  EXPECT_EQ(fifth.time(), every.time());
+  EXPECT_EQ(fifth.particles().position, every.particles().position);
+}
+
+// The reused ratio and the builds since the estimate are state: a lattice restored from a
+// checkpoint inside an interval makes its next estimate at the same build as the one saved.
+TEST(SpectralEstimate, IntervalKeepsItsPlaceAcrossACheckpoint) {
+  auto o = lattice_options(TimeStepEstimate::kSpectral);
+  o.always_rebuild = true;
+  o.spectral_interval = 5;
+  auto saved = make_lattice(6, o);
+  saved.run(7);  // estimates at builds 1 and 6
+  const auto path = ts::scratch("spectral-interval") / "state.h5";
+  rockdem::io::write_checkpoint(path.string(), [&](StateVisitor& v) { saved.visit_state(v); });
+  auto restored = make_lattice(6, o);
+  rockdem::io::read_checkpoint(path.string(), [&](StateVisitor& v) { restored.visit_state(v); });
+  const long before = saved.spectral_record().estimates;
+  saved.run(8);
+  restored.run(8);
+  EXPECT_EQ(saved.spectral_record().estimates - before, 1);  // at build 11
+  EXPECT_EQ(restored.spectral_record().estimates, 1);
+  EXPECT_EQ(restored.particles().position, saved.particles().position);
+}
+
+TEST(SpectralEstimate, BadIntervalNamesTheField) {
+  SimulationOptions o = lattice_options(TimeStepEstimate::kSpectral);
+  std::string error;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.spectral_interval = 0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("spectral_interval"), std::string::npos) << error;
 }
