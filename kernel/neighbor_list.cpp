@@ -1,9 +1,17 @@
 #include "kernel/neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <limits>
 #include <stdexcept>
 
 namespace rockdem::kernel {
+
+namespace {
+// Fewer spheres than this are searched on one thread: a parallel region costs a few
+// microseconds, the search of a few hundred spheres.
+constexpr long kParallelSearchFrom = 4096;
+}  // namespace
 
 CellGrid::CellGrid(std::span<const Vec3> position, double cell_size) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -54,12 +62,23 @@ std::vector<std::pair<int, int>> close_pairs(std::span<const Vec3> position,
   double r_max = 0.0;
   for (double r : radius) r_max = std::max(r_max, r);
   CellGrid grid(position, 2.0 * r_max + margin);
-  std::vector<std::pair<int, int>> pairs;
-  grid.for_each_nearby_pair(position, [&](int i, int j) {
-    const double reach = radius[i] + radius[j] + margin;
-    if ((position[j] - position[i]).squaredNorm() < reach * reach) pairs.emplace_back(i, j);
-  });
-  std::sort(pairs.begin(), pairs.end());
+  // One contiguous range of first spheres a thread, each sorted: joined in order they are
+  // the sorted list of all pairs whatever the number of threads.
+  const long n = static_cast<long>(position.size());
+  const int chunks = n > kParallelSearchFrom ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<std::vector<std::pair<int, int>>> found(chunks);
+#pragma omp parallel for schedule(static, 1) if (chunks > 1)
+  for (int c = 0; c < chunks; ++c) {
+    auto& pairs = found[c];
+    for (long i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
+      grid.for_each_nearby(position, static_cast<int>(i), [&](int a, int j) {
+        const double reach = radius[a] + radius[j] + margin;
+        if ((position[j] - position[a]).squaredNorm() < reach * reach) pairs.emplace_back(a, j);
+      });
+    std::sort(pairs.begin(), pairs.end());
+  }
+  std::vector<std::pair<int, int>> pairs = std::move(found[0]);
+  for (int c = 1; c < chunks; ++c) pairs.insert(pairs.end(), found[c].begin(), found[c].end());
   return pairs;
 }
 

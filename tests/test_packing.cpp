@@ -1,5 +1,6 @@
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -307,6 +308,38 @@ TEST(CellGrid, FarOrNonFiniteSpheresKeepTheClosePairsExact) {
     ASSERT_EQ(pairs.size(), 1u) << far.front().transpose();
     EXPECT_EQ(pairs[0], std::make_pair(0, 1));
   }
+}
+
+// The search runs on the threads in ranges of first spheres; joined in order, each range
+// sorted, they must be every pair within reach, once, sorted, for any number of threads.
+TEST(CellGrid, ClosePairsOnThreadsAreTheBruteForcePairs) {
+  using kernel::Vec3;
+  const int n = 6000;  // above the size searched on one thread
+  std::vector<Vec3> position;
+  std::vector<double> radius;
+  std::uint64_t state = 3;
+  auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int a = 0; a < n; ++a) {
+    position.emplace_back(0.15 * uniform(), 0.15 * uniform(), 0.15 * uniform());
+    radius.push_back(2e-3 * (1.0 + uniform()));
+  }
+  const double margin = 1e-3;
+  std::vector<std::pair<int, int>> expected;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double reach = radius[i] + radius[j] + margin;
+      if ((position[j] - position[i]).squaredNorm() < reach * reach) expected.emplace_back(i, j);
+    }
+  ASSERT_GT(expected.size(), 5000u);
+  const int threads = omp_get_max_threads();
+  for (const int t : {1, 2, 3, 7}) {
+    omp_set_num_threads(t);
+    EXPECT_EQ(kernel::close_pairs(position, radius, margin), expected) << t << " threads";
+  }
+  omp_set_num_threads(threads);
 }
 
 TEST(CellGrid, ACellSizeThatIsNotPositiveIsAnError) {

@@ -27,5 +27,5 @@ motion:
   speed: 2 m/s
   passes: 2
   spacing: 60 mm
-time_step: {estimate: spectral}  # Lanczos estimate, about 1.7x the element bound's step (docs/cutting.md, "Stop 49")
+time_step: {estimate: spectral, spectral_interval: 8}  # Lanczos estimate (steps 1.7x the element bound's) at every 8th list build (docs/cutting.md, "Stop 50")
 output: {snapshots: 8, samples: 1000}

@@ -7,5 +7,5 @@ rock:
 block: {length: 80 mm, width: 70 mm, height: 40 mm, seed: 1, fixed_layer: 2}
 tool: {type: pick, cone_angle: 80 deg, tip_radius: 1 mm, insert_diameter: 22 mm, friction: 0.3}
 motion: {type: linear, depth: 8 mm, speed: 2 m/s, attack_angle: 50 deg}
-time_step: {estimate: spectral}  # Lanczos estimate, about 1.7x the element bound's step (docs/cutting.md, "Stops 48-49")
+time_step: {estimate: spectral, spectral_interval: 8}  # Lanczos estimate (steps 1.7x the element bound's) at every 8th list build (docs/cutting.md, "Stop 50")
 output: {snapshots: 4, samples: 1000}

@@ -26,5 +26,5 @@ motion:
   tilt_angle: 0 deg
   steady_from: 0.35     # the deepest part of the groove
   steady_to: 0.65
-time_step: {estimate: spectral}  # Lanczos estimate, about 1.7x the element bound's step (docs/cutting.md, "Stop 49")
+time_step: {estimate: spectral, spectral_interval: 8}  # Lanczos estimate (steps 1.7x the element bound's) at every 8th list build (docs/cutting.md, "Stop 50")
 output: {snapshots: 8, samples: 1000}

@@ -76,6 +76,7 @@
 - {kind: cut, file: cut/negative_depth.yaml, expect: "'motion.depth'"}
 - {kind: cut, file: cut/solid_fraction_too_large.yaml, expect: "'block.solid_fraction'"}
 - {kind: cut, file: cut/time_step_estimate_unknown.yaml, expect: "'time_step.estimate'"}
+- {kind: cut, file: cut/spectral_interval_zero.yaml, expect: "'time_step.spectral_interval'"}
 - {kind: cut, file: cut/both_rock_sources.yaml, expect: "give exactly one of"}
 - {kind: cut, file: cut/params_not_found.yaml, expect: "not found"}
 - {kind: cut, file: cut/stl_not_found.yaml, expect: "not found"}
