@@ -31,9 +31,10 @@ case-paper: build-app
 # (two-thread processes side by side made the suite 2-3x slower).
 TEST_ENV := OMP_NUM_THREADS=1
 # Short allocation stack traces, no fill and a small quarantine: the kernel allocates per step
-# and ASan's defaults made that the bottleneck. Leak checking stays on.
+# and ASan's defaults made that the bottleneck. Leak checking stays on, less the OpenMP
+# runtime's own blocks (tests/lsan.supp).
 SAN_TEST_ENV := $(TEST_ENV) ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16 \
-  UBSAN_OPTIONS=print_stacktrace=1
+  UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp
 
 test: build
 	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
