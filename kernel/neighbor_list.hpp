@@ -19,12 +19,6 @@ class CellGrid {
   /// std::invalid_argument unless cell_size is finite and > 0 (or there are no spheres).
   CellGrid(std::span<const Vec3> position, double cell_size);
 
-  /// Calls f(i, j) once for every pair i < j whose centres are in neighbouring cells.
-  template <class F>
-  void for_each_nearby_pair(std::span<const Vec3> position, F&& f) const {
-    for (int i = 0; i < static_cast<int>(position.size()); ++i) for_each_nearby(position, i, f);
-  }
-
   /// Calls f(i, j) for every j > i in the cells around i.
   template <class F>
   void for_each_nearby(std::span<const Vec3> position, int i, F&& f) const {
