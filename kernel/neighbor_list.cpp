@@ -1,17 +1,9 @@
 #include "kernel/neighbor_list.hpp"
 
-#include <omp.h>
-
 #include <limits>
 #include <stdexcept>
 
 namespace rockdem::kernel {
-
-namespace {
-// Fewer spheres than this are searched on one thread: a parallel region costs a few
-// microseconds, the search of a few hundred spheres.
-constexpr long kParallelSearchFrom = 4096;
-}  // namespace
 
 CellGrid::CellGrid(std::span<const Vec3> position, double cell_size) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -58,19 +50,21 @@ CellGrid::CellGrid(std::span<const Vec3> position, double cell_size) {
 }
 
 std::vector<std::pair<int, int>> close_pairs(std::span<const Vec3> position,
-                                             std::span<const double> radius, double margin) {
+                                             std::span<const double> radius, double margin,
+                                             long parallel_threshold) {
   double r_max = 0.0;
   for (double r : radius) r_max = std::max(r_max, r);
   CellGrid grid(position, 2.0 * r_max + margin);
   // One contiguous range of first spheres a thread, each sorted: joined in order they are
   // the sorted list of all pairs whatever the number of threads.
   const long n = static_cast<long>(position.size());
-  const int chunks = n > kParallelSearchFrom ? std::max(1, omp_get_max_threads()) : 1;
+  const int chunks = range_count(n, parallel_threshold);
+  const std::vector<long> start = contiguous_ranges(n, chunks);
   std::vector<std::vector<std::pair<int, int>>> found(chunks);
 #pragma omp parallel for schedule(static, 1) if (chunks > 1)
   for (int c = 0; c < chunks; ++c) {
     auto& pairs = found[c];
-    for (long i = n * c / chunks; i < n * (c + 1) / chunks; ++i)
+    for (long i = start[c]; i < start[c + 1]; ++i)
       grid.for_each_nearby(position, static_cast<int>(i), [&](int a, int j) {
         const double reach = radius[a] + radius[j] + margin;
         if ((position[j] - position[a]).squaredNorm() < reach * reach) pairs.emplace_back(a, j);

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "kernel/parallel_ranges.hpp"
 #include "kernel/vec.hpp"
 
 namespace rockdem::kernel {
@@ -57,8 +58,10 @@ class CellGrid {
   std::vector<int> sorted_;
 };
 
-/// All pairs i < j with centre distance < r_i + r_j + margin [m], sorted by (i, j).
+/// All pairs i < j with centre distance < r_i + r_j + margin [m], sorted by (i, j). Searched on
+/// the threads from more than parallel_threshold spheres; the list is the same either way.
 std::vector<std::pair<int, int>> close_pairs(std::span<const Vec3> position,
-                                             std::span<const double> radius, double margin);
+                                             std::span<const double> radius, double margin,
+                                             long parallel_threshold = kDefaultParallelThreshold);
 
 }  // namespace rockdem::kernel

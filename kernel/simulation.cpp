@@ -106,7 +106,8 @@ int Simulation::bond_neighbours(double gap_ratio) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   int created = 0;
-  for (auto [i, j] : close_pairs(p.position, p.radius, gap_ratio * r_max)) {
+  for (auto [i, j] :
+       close_pairs(p.position, p.radius, gap_ratio * r_max, options_.parallel_threshold)) {
     const double gap = (p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
     if (gap <= gap_ratio * 0.5 * (p.radius[i] + p.radius[j])) {
       add_bond(i, j);
@@ -284,7 +285,7 @@ void Simulation::build_gather(const PairArrays& pairs, std::vector<int>& start,
 std::vector<std::pair<int, int>> Simulation::contact_candidates() const {
   const auto& p = particles_;
   const double skin = options_.skin;
-  auto pairs = close_pairs(p.position, p.radius, skin);
+  auto pairs = close_pairs(p.position, p.radius, skin, options_.parallel_threshold);
   // A broken bond made across a gap wider than the skin pushes back from its rest length,
   // beyond the radius sum the grid searches: list it while it is within a skin of that reach,
   // or it would stop bearing compression at the next build.

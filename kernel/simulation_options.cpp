@@ -52,7 +52,9 @@ bool SimulationOptions::IsValid(std::string* error) const {
                "[1, 1000]", spectral_interval, error) &&
          check(fixed_time_step >= 0.0 && std::isfinite(fixed_time_step), "fixed_time_step",
                "[0, inf) s", fixed_time_step, error) &&
-         check(skin >= 0.0 && std::isfinite(skin), "skin", "[0, inf) m", skin, error);
+         check(skin >= 0.0 && std::isfinite(skin), "skin", "[0, inf) m", skin, error) &&
+         check(parallel_threshold >= 0, "parallel_threshold", "[0, inf)",
+               static_cast<double>(parallel_threshold), error);
 }
 
 }  // namespace rockdem::kernel

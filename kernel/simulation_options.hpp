@@ -4,6 +4,7 @@
 #include <string>
 
 #include "kernel/law_bond_brittle.hpp"
+#include "kernel/parallel_ranges.hpp"
 #include "kernel/vec.hpp"
 
 namespace rockdem::kernel {
@@ -62,11 +63,11 @@ struct SimulationOptions {
   /// identical bit for bit either way (kernel/law_contact_pair_lanes.hpp); the switch is for
   /// benchmarks measuring what the lanes save.
   bool contact_lanes = true;
-  /// Loops over fewer items than this run on one thread: a parallel region costs a few
-  /// microseconds, the work of a few hundred sphere updates. 1,024 measured 1.4x faster than
-  /// 4,096 on a 3,900-sphere cutting block and no slower than 256 (docs/performance.md).
-  /// Results do not depend on it.
-  long parallel_threshold = 1024;
+  /// Loops over fewer items than this run on one thread [items], [0, inf): the integration, the
+  /// contact and bond passes, the pair search and the Lanczos estimate alike
+  /// (kernel/parallel_ranges.hpp, where the default's measurement is). Results do not depend
+  /// on it; 0 puts every loop on the threads, which tests use on small scenes.
+  long parallel_threshold = kDefaultParallelThreshold;
   /// Particles outside this box signal an instability [m]; an empty box disables the check.
   Eigen::AlignedBox3d domain;
   /// If true, a sphere leaving the domain is a fragment thrown off the specimen: it is frozen

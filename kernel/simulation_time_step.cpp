@@ -102,8 +102,10 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
 }
 
 void Simulation::estimate_spectral_ratio(double element_omega) {
+  SpectralOptions spectral;
+  spectral.parallel_threshold = options_.parallel_threshold;
   last_spectral_ = spectral_max_frequency(linear_interactions(), particles_.mass,
-                                          particles_.inertia, particles_.fixed);
+                                          particles_.inertia, particles_.fixed, spectral);
   // Taken as a ratio to the element bound, rounded up to 1/1024: a last-bit difference in the
   // Lanczos sums then cannot change the step, so runs that Huang's scaling makes the same
   // motion (a calibration's probes at other k_n and R_n) stay so step for step, as with the

@@ -1,7 +1,5 @@
 #include "kernel/time_step_spectral.hpp"
 
-#include <omp.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -20,6 +18,8 @@ bool SpectralOptions::IsValid(std::string* error) const {
     s << "max_iterations = " << max_iterations << " is outside [4, 1000]";
   else if (!(tolerance > 0.0 && tolerance < 1.0))
     s << "tolerance = " << tolerance << " is outside (0, 1)";
+  else if (parallel_threshold < 0)
+    s << "parallel_threshold = " << parallel_threshold << " is outside [0, inf)";
   else
     return true;
   *error = s.str();
@@ -28,13 +28,12 @@ bool SpectralOptions::IsValid(std::string* error) const {
 
 namespace {
 
-// Systems this small are estimated on one thread: a parallel loop's start costs more.
-constexpr long kParallelFrom = 2048;
-
 // A vector of the system over the moving bodies (in body order): translations, then rotations.
 struct Motion {
   std::vector<Vec3> u, theta;
-  explicit Motion(std::size_t n) : u(n, Vec3::Zero()), theta(n, Vec3::Zero()) {}
+  long parallel_threshold;  // the updates go on the threads above this many bodies
+  Motion(std::size_t n, long threshold)
+      : u(n, Vec3::Zero()), theta(n, Vec3::Zero()), parallel_threshold(threshold) {}
   // Serial and in body order: an OpenMP reduction moved the Ritz value by two units in the
   // last place at three threads (stop 48), and a resumed run must get the step it had.
   double dot(const Motion& o) const {
@@ -44,7 +43,7 @@ struct Motion {
   }
   void add(double f, const Motion& o) {
     const long n = static_cast<long>(u.size());
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (long a = 0; a < n; ++a) {
       u[a] += f * o.u[a];
       theta[a] += f * o.theta[a];
@@ -52,7 +51,7 @@ struct Motion {
   }
   void scale(double f) {
     const long n = static_cast<long>(u.size());
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (long a = 0; a < n; ++a) {
       u[a] *= f;
       theta[a] *= f;
@@ -71,7 +70,8 @@ struct Incidence {
 };
 
 Incidence build_incidence(std::span<const LinearInteraction> springs, std::span<const double> mass,
-                          std::span<const double> inertia, std::span<const unsigned char> fixed) {
+                          std::span<const double> inertia, std::span<const unsigned char> fixed,
+                          long parallel_threshold) {
   Incidence x;
   std::vector<int> moving_index(mass.size(), -1);
   for (std::size_t a = 0; a < mass.size(); ++a) {
@@ -87,9 +87,8 @@ Incidence build_incidence(std::span<const LinearInteraction> springs, std::span<
     x.end_j[k] = springs[k].j >= 0 ? moving_index[springs[k].j] : -1;
   }
   const long n = static_cast<long>(x.s_u.size());
-  const bool parallel = static_cast<long>(springs.size()) > kParallelFrom;
-  const int chunks = parallel ? std::max(1, omp_get_max_threads()) : 1;
-  for (int c = 0; c <= chunks; ++c) x.chunk_start.push_back(static_cast<int>(n * c / chunks));
+  const int chunks = range_count(static_cast<long>(springs.size()), parallel_threshold);
+  for (long start : contiguous_ranges(n, chunks)) x.chunk_start.push_back(static_cast<int>(start));
   if (chunks == 1) return x;
   auto chunk_of = [&](int body) {
     return static_cast<int>(std::upper_bound(x.chunk_start.begin(), x.chunk_start.end(), body) -
@@ -169,9 +168,10 @@ SpectralEstimate spectral_max_frequency(std::span<const LinearInteraction> sprin
                                         const SpectralOptions& options) {
   if (std::string error; !options.IsValid(&error))
     throw std::invalid_argument("spectral_max_frequency: " + error);
-  const Incidence x = build_incidence(springs, mass, inertia, fixed);
+  const Incidence x = build_incidence(springs, mass, inertia, fixed, options.parallel_threshold);
   const std::size_t n = x.s_u.size();
-  Motion q(n), previous(n), w(n);
+  const long threshold = options.parallel_threshold;
+  Motion q(n, threshold), previous(n, threshold), w(n, threshold);
   std::uint64_t state = options.seed * 0x2545F4914F6CDD1DULL + 7;
   auto uniform = [&] {
     const double value = 2.0 * unit_interval(splitmix64(state)) - 1.0;

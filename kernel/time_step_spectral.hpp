@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "kernel/parallel_ranges.hpp"
 #include "kernel/vec.hpp"
 
 namespace rockdem::kernel {
@@ -30,6 +31,9 @@ struct SpectralOptions {
   int max_iterations = 60;  ///< Lanczos steps at most, [4, 1000] [-]
   double tolerance = 2e-3;  ///< stop when the top Ritz value's residual is below this fraction
   std::uint64_t seed = 1;   ///< of the start vector; the same state gives the same estimate
+  /// Systems of fewer moving bodies or springs than this are estimated on one thread [items],
+  /// [0, inf); the estimate's bits do not depend on it (kernel/parallel_ranges.hpp).
+  long parallel_threshold = kDefaultParallelThreshold;
   bool IsValid(std::string* error) const;
 };
 

@@ -339,6 +339,15 @@ TEST(CellGrid, ClosePairsOnThreadsAreTheBruteForcePairs) {
     omp_set_num_threads(t);
     EXPECT_EQ(kernel::close_pairs(position, radius, margin), expected) << t << " threads";
   }
+  // Every search on the threads, down to more threads than spheres (empty ranges).
+  for (const std::size_t few : {std::size_t{3}, std::size_t{n}}) {
+    const std::span<const Vec3> x(position.data(), few);
+    const std::span<const double> r(radius.data(), few);
+    std::vector<std::pair<int, int>> within;
+    for (auto [i, j] : expected)
+      if (static_cast<std::size_t>(j) < few) within.emplace_back(i, j);
+    EXPECT_EQ(kernel::close_pairs(x, r, margin, 0), within) << few << " spheres";
+  }
   omp_set_num_threads(threads);
 }
 

@@ -162,9 +162,16 @@ TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
     omp_set_num_threads(t);
     e.push_back(spectral_max_frequency(springs, mass, inertia, fixed));
   }
+  // The threshold decides only where the threads start: all on one thread, or every loop on
+  // five (with ranges of a handful of springs) give the same bits.
+  SpectralOptions serial, everywhere;
+  serial.parallel_threshold = 1L << 40;
+  everywhere.parallel_threshold = 0;
+  e.push_back(spectral_max_frequency(springs, mass, inertia, fixed, serial));
+  e.push_back(spectral_max_frequency(springs, mass, inertia, fixed, everywhere));
   omp_set_num_threads(threads);
   for (std::size_t k = 1; k < e.size(); ++k) {
-    EXPECT_EQ(e[k].omega, e[0].omega) << k + 1 << " threads";
+    EXPECT_EQ(e[k].omega, e[0].omega) << "case " << k;
     EXPECT_EQ(e[k].ritz, e[0].ritz);
     EXPECT_EQ(e[k].iterations, e[0].iterations);
   }
@@ -203,6 +210,10 @@ TEST(SpectralEstimate, BadOptionsNameTheField) {
   o.tolerance = 0.0;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("tolerance"), std::string::npos) << error;
+  o = {};
+  o.parallel_threshold = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("parallel_threshold"), std::string::npos) << error;
 }
 
 namespace {
@@ -344,4 +355,14 @@ TEST(SpectralEstimate, BadIntervalNamesTheField) {
   o.spectral_interval = 0;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("spectral_interval"), std::string::npos) << error;
+}
+
+TEST(SpectralEstimate, NegativeParallelThresholdNamesTheField) {
+  SimulationOptions o = lattice_options(TimeStepEstimate::kSpectral);
+  std::string error;
+  o.parallel_threshold = 0;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.parallel_threshold = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("parallel_threshold"), std::string::npos) << error;
 }
