@@ -352,7 +352,8 @@ TEST(ParamsFile, LoadingControlSurvivesWriteAndRead) {
             rockdem::calibrate::LoadingControl::kRamp);
   EXPECT_EQ(rockdem::calibrate::read_calibrated_rock(path).control,
             rockdem::calibrate::LoadingControl::kRamp);
-  const std::string shipped = std::string(ROCKDEM_SOURCE_DIR) + "/data/params/granite.yaml";
+  // A shipped file calibrated before the ramp control (stop 36's slit sandstone) keeps the older.
+  const std::string shipped = std::string(ROCKDEM_SOURCE_DIR) + "/data/params/sandstone_slit.yaml";
   EXPECT_FALSE(YAML::LoadFile(shipped)["loading"]["control"]);
   EXPECT_EQ(read_params(rockdem::io::ConfigNode::load_file(shipped)).setup.control,
             rockdem::calibrate::LoadingControl::kOutputSamples);

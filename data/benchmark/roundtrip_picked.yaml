@@ -18,7 +18,7 @@ specimen:
   bond_gap: 0.1
 damping: {local: 0.7}
 loading: {dimensionless_rate: 0.008, approach_factor: 4, control: ramp}  # the calibration defaults
-time_step: {safety: 0.9}
+time_step: {safety: 0.9, estimate: spectral}  # the calibration default since stop 47
 target: {E: 20000 MPa, nu: 0.2, sigma_c: 100 MPa, sigma_t: 20 MPa}
 fitting: {seeds: [1, 2, 3]}
 verification: {seeds: [1001, 1002, 1003]}

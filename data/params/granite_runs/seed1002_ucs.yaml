@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 4.965934553e+10  # Pa, gauge strain
-nu: 0.2535303762
-sigma_c: 65472602.75  # Pa
-E_platen: 4.474579889e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 9}
-peak_force: 128555.1549  # N
-peak_strain: 0.002182317449
+E: 5.081290978e+10  # Pa, gauge strain
+nu: 0.2532969304
+sigma_c: 65662848.75  # Pa
+E_platen: 4.572412368e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 10}
+peak_force: 128928.702  # N
+peak_strain: 0.002277720857
 particles: 4828
 bonds: 17122
 coordination_number: 7.092792046
-broken_bonds: {tensile: 4182, shear: 0}
-steps: 39887
-dt: 1.103891707e-07  # s
-dt_critical: 1.226546341e-07  # s
-wall_seconds: 19.98510914
-setup_seconds: 0.008078867
-particle_steps_per_second: 9635896.139
-neighbour_rebuilds: 11
+broken_bonds: {tensile: 4266, shear: 0}
+steps: 24109
+dt: 1.975631294e-07  # s
+dt_critical: 2.195145882e-07  # s
+wall_seconds: 12.73918139
+setup_seconds: 0.010866592
+particle_steps_per_second: 9137027.602
+neighbour_rebuilds: 22
 stop_reason: post_peak
-energy: {boundary_work: 20.13454456, initial: 0, kinetic: 0.02301563982, bonds: 8.635652941, contacts: 0.4594800593, damping: 8.731338198, friction: 0.2631367278, broken_bonds: 2.027839815, balance_error: 0.0002939635434}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 21.19608007, initial: 0, kinetic: 0.03766456732, bonds: 8.759305822, contacts: 0.4708904385, damping: 9.499388715, friction: 0.3043075114, broken_bonds: 2.134608421, balance_error: 0.0004758146338}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,20 @@ specimen:
   porosity: 0.3894006318
   mean_overlap: 0.001173937464
   max_overlap: 0.00669470127
-  residual_stress: 47299478.9  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 47659305.08  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
+  bulk_coordination: 7.836026332  # neighbours per sphere within 0.1 x their mean radius, over the 1671 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.4366073267  # 1/s
+strain_rate: 0.4310063313  # 1/s
 files:
   curve_csv: seed1002_ucs_curve.csv
   curve_png: seed1002_ucs_curve.png
   breaks_csv: seed1002_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 9fee44b
-  date: 2026-12-22T02:30:44Z
+  commit: d03da20
+  date: 2026-12-24T15:31:31Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 2.02525714e+10  # Pa, gauge strain
-nu: 0.2058148084
-sigma_c: 36362830.39  # Pa
-E_platen: 1.740522474e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 20}
-peak_force: 71398.25053  # N
-peak_strain: 0.002505155558
+E: 2.026723102e+10  # Pa, gauge strain
+nu: 0.2057015028
+sigma_c: 36278053.38  # Pa
+E_platen: 1.748724809e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 22}
+peak_force: 71231.79127  # N
+peak_strain: 0.002591980958
 particles: 4828
 bonds: 17377
 coordination_number: 7.198425849
-broken_bonds: {tensile: 1595, shear: 565}
-steps: 25521
-dt: 2.000832585e-07  # s
-dt_critical: 2.223147317e-07  # s
-wall_seconds: 12.834171
-setup_seconds: 0.007057892
-particle_steps_per_second: 9600572.407
-neighbour_rebuilds: 19
+broken_bonds: {tensile: 1712, shear: 485}
+steps: 17011
+dt: 3.221741021e-07  # s
+dt_critical: 3.579712246e-07  # s
+wall_seconds: 8.733830752
+setup_seconds: 0.013964753
+particle_steps_per_second: 9403560.744
+neighbour_rebuilds: 20
 stop_reason: post_peak
-energy: {boundary_work: 9.404722713, initial: 0, kinetic: 0.01960576044, bonds: 3.983455354, contacts: 0.790510107, damping: 2.581566507, friction: 1.016594392, broken_bonds: 1.014366115, balance_error: 0.0001462587781}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 9.332903505, initial: 0, kinetic: 0.02503839631, bonds: 3.953720872, contacts: 0.767872799, damping: 2.748760646, friction: 0.8667123731, broken_bonds: 0.9735768583, balance_error: 0.0002977036389}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,19 +32,20 @@ specimen:
   porosity: 0.3856780634
   mean_overlap: 0.002724906962
   max_overlap: 0.01517647575
-  residual_stress: 37266311.51  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 37259956.33  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
+  bulk_coordination: 7.913895487  # neighbours per sphere within 0.1 x their mean radius, over the 1684 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.3861833207  # 1/s
+strain_rate: 0.3693804491  # 1/s
 files:
   curve_csv: seed1004_ucs_curve.csv
   curve_png: seed1004_ucs_curve.png
   breaks_csv: seed1004_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 80877b2-dirty
-  date: 2026-12-23T20:37:19Z
+  commit: f5bc20a
+  date: 2026-12-24T14:51:42Z
   command: ""
   inputs:
     {}
