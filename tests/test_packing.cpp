@@ -339,13 +339,18 @@ TEST(CellGrid, ClosePairsOnThreadsAreTheBruteForcePairs) {
     omp_set_num_threads(t);
     EXPECT_EQ(kernel::close_pairs(position, radius, margin), expected) << t << " threads";
   }
-  // Every search on the threads, down to more threads than spheres (empty ranges).
-  for (const std::size_t few : {std::size_t{3}, std::size_t{n}}) {
+  // Below the default threshold, threshold 0 puts the search on the threads anyway: 600
+  // spheres on 7 threads, and 3 spheres, more threads than spheres (empty ranges).
+  ASSERT_LT(600, kernel::kDefaultParallelThreshold);
+  for (const std::size_t few : {std::size_t{3}, std::size_t{600}}) {
     const std::span<const Vec3> x(position.data(), few);
     const std::span<const double> r(radius.data(), few);
     std::vector<std::pair<int, int>> within;
     for (auto [i, j] : expected)
       if (static_cast<std::size_t>(j) < few) within.emplace_back(i, j);
+    if (few > 3) {
+      EXPECT_GT(within.size(), 10u);
+    }
     EXPECT_EQ(kernel::close_pairs(x, r, margin, 0), within) << few << " spheres";
   }
   omp_set_num_threads(threads);

@@ -120,15 +120,20 @@ TEST(SpectralEstimate, FixedBodyActsAsGround) {
   }
 }
 
-// Each body sums its springs in spring order and the dot products are serial, so the estimate
-// has the same bits for any number of threads and a resumed run gets the step it had. (An
-// OpenMP reduction in the dot products, tried at stop 48, moved the Ritz value by two units in
-// the last place at three threads.) A held layer and springs to ground test the chunks' ends.
-TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
-  const int n = 14;  // 2,744 bodies, 8,204 springs
+namespace {
+
+// An n^3 simple-cubic system of springs of random stiffness, with rolling springs on one
+// axis, its bottom layer (z = 0) held and its x = 0 face sprung to ground.
+struct SpringLattice {
+  std::vector<LinearInteraction> springs;
+  std::vector<double> mass, inertia;
+  std::vector<unsigned char> fixed;
+};
+
+SpringLattice spring_lattice(int n) {
   const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
   auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
-  std::vector<LinearInteraction> springs;
+  SpringLattice l;
   std::uint64_t state = 11;
   for (int x = 0; x < n; ++x)
     for (int y = 0; y < n; ++y)
@@ -146,35 +151,62 @@ TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
           state += 0x9e3779b97f4a7c15ULL;
           s.k_T = 0.4 * s.k_n;
           s.k_roll = axis == 2 ? 0.1 * s.k_T * kRadius * kRadius : 0.0;
-          springs.push_back(s);
+          l.springs.push_back(s);
           if (x > 0) continue;
           s.j = -1;
           s.normal = -Vec3::UnitX();
-          springs.push_back(s);
+          l.springs.push_back(s);
         }
-  const std::vector<double> mass(n * n * n, m), inertia(n * n * n, J);
-  std::vector<unsigned char> fixed(n * n * n, 0);
+  l.mass.assign(n * n * n, m);
+  l.inertia.assign(n * n * n, J);
+  l.fixed.assign(n * n * n, 0);
   for (int x = 0; x < n; ++x)
-    for (int y = 0; y < n; ++y) fixed[index(x, y, 0)] = 1;
+    for (int y = 0; y < n; ++y) l.fixed[index(x, y, 0)] = 1;
+  return l;
+}
+
+void expect_same_bits(const std::vector<SpectralEstimate>& e) {
+  for (std::size_t k = 1; k < e.size(); ++k) {
+    EXPECT_EQ(e[k].omega, e[0].omega) << "case " << k;
+    EXPECT_EQ(e[k].ritz, e[0].ritz) << "case " << k;
+    EXPECT_EQ(e[k].iterations, e[0].iterations) << "case " << k;
+  }
+}
+
+}  // namespace
+
+// Each body sums its springs in spring order and the dot products are serial, so the estimate
+// has the same bits for any number of threads and a resumed run gets the step it had. (An
+// OpenMP reduction in the dot products, tried at stop 48, moved the Ritz value by two units in
+// the last place at three threads.) A held layer and springs to ground test the chunks' ends.
+TEST(SpectralEstimate, SameBitsForAnyNumberOfThreads) {
+  const SpringLattice l = spring_lattice(14);  // 2,744 bodies, 8,204 springs
   const int threads = omp_get_max_threads();
   std::vector<SpectralEstimate> e;
   for (const int t : {1, 2, 3, 5}) {
     omp_set_num_threads(t);
-    e.push_back(spectral_max_frequency(springs, mass, inertia, fixed));
+    e.push_back(spectral_max_frequency(l.springs, l.mass, l.inertia, l.fixed));
   }
-  // The threshold decides only where the threads start: all on one thread, or every loop on
-  // five (with ranges of a handful of springs) give the same bits.
-  SpectralOptions serial, everywhere;
-  serial.parallel_threshold = 1L << 40;
-  everywhere.parallel_threshold = 0;
-  e.push_back(spectral_max_frequency(springs, mass, inertia, fixed, serial));
-  e.push_back(spectral_max_frequency(springs, mass, inertia, fixed, everywhere));
   omp_set_num_threads(threads);
-  for (std::size_t k = 1; k < e.size(); ++k) {
-    EXPECT_EQ(e[k].omega, e[0].omega) << "case " << k;
-    EXPECT_EQ(e[k].ritz, e[0].ritz);
-    EXPECT_EQ(e[k].iterations, e[0].iterations);
-  }
+  expect_same_bits(e);
+}
+
+// The threshold decides only where the threads start. A system below the default (64 bodies,
+// 160 springs) at threshold 0 goes on seven threads, with chunks of a few bodies, and gives
+// the serial bits.
+TEST(SpectralEstimate, SameBitsWhateverTheParallelThreshold) {
+  const SpringLattice l = spring_lattice(4);
+  ASSERT_LT(static_cast<long>(l.springs.size()), kDefaultParallelThreshold);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(7);
+  SpectralOptions everywhere;
+  everywhere.parallel_threshold = 0;
+  std::vector<SpectralEstimate> e;
+  e.push_back(spectral_max_frequency(l.springs, l.mass, l.inertia, l.fixed));
+  e.push_back(spectral_max_frequency(l.springs, l.mass, l.inertia, l.fixed, everywhere));
+  omp_set_num_threads(threads);
+  EXPECT_GT(e[0].iterations, 3);
+  expect_same_bits(e);
 }
 
 TEST(SpectralEstimate, RollingSpringStiffensTheRotation) {
