@@ -2,6 +2,11 @@
 # Checks behind docs/cutting.md: what the sleeping far field saves on the pick case, and how
 # much the held boundary layers move the mean forces of the linear pick cut.
 # usage: cutting-checks.sh [ROCKDEM_BINARY] [OUTPUT_FOLDER] [THREADS]
+# PICK_EXTRA: overrides for every cut (e.g. PICK_EXTRA="--set time_step.estimate=element",
+#   which reproduces the checks of the stops before 49; no spaces inside values). They come
+#   after each variant's own setting, and a key set twice takes the last value, so do not set
+#   there what a variant varies (sleeping, held sides and layers, width, height, seed).
+# PICK_SLEEP_RUNS (default "true false"): the drum cut's sleeping settings to run.
 set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/cutting_checks}
@@ -20,9 +25,10 @@ row() {
   echo "$1,$2,$c,$n,$s,$p,$w,$a" >> "$csv"
 }
 pick="$root/cases/pick_sandstone/pick.yaml"
+read -r -a extra <<< "${PICK_EXTRA:-}"
 for sleep in ${PICK_SLEEP_RUNS-true false}; do
   "$rockdem" cut "$pick" -o "$out/sleep_$sleep.yaml" --set sleep.enabled=$sleep \
-    --set output.snapshots=0 --threads "$threads" > /dev/null
+    --set output.snapshots=0 --threads "$threads" "${extra[@]}" > /dev/null
   row sleep "$sleep" "$out/sleep_$sleep.yaml"
 done
 linear="$root/cases/pick_sandstone/linear.yaml"
@@ -35,7 +41,7 @@ for v in "${variants[@]}"; do
   name=${v%%:*}; args=${v#*:}; args=${args#:}
   # shellcheck disable=SC2086
   "$rockdem" cut "$linear" -o "$out/boundary_$name.yaml" $args --set output.snapshots=0 \
-    --threads "$threads" > /dev/null
+    --threads "$threads" "${extra[@]}" > /dev/null
   row boundary "$name" "$out/boundary_$name.yaml"
 done
 column -s, -t "$csv"

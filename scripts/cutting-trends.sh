@@ -8,6 +8,11 @@
 # usage: [STUDIES="depth attack spacing"] [SPACINGS="40 60 80"] [REUSE=1] cutting-trends.sh
 #        [ROCKDEM_BINARY] [OUTPUT_FOLDER] [THREADS]
 # REUSE=1 keeps results already in OUTPUT_FOLDER and only collects and plots them.
+# PICK_EXTRA and DISC_EXTRA: overrides for every pick cut and every disc cut (e.g.
+#   DISC_EXTRA="--set rock.params=$PWD/data/benchmark/granite_stop51_free_ratio/granite.yaml";
+#   no spaces inside values). They come after the study's own settings, and a key set twice
+#   takes the last value, so do not set there what a study varies (depth, attack angle,
+#   radius, spacing): the rows would still name the study's value.
 set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/cutting_trends}
@@ -40,19 +45,22 @@ studies=${STUDIES:-depth attack spacing}
 wants() { [[ " $studies " == *" $1 "* ]]; }
 pick="$root/cases/pick_sandstone/linear.yaml"
 common="--set block.width=80mm --set block.height=40mm --set output.snapshots=0 --threads $threads"
+pick_extra=${PICK_EXTRA:-}
+disc_extra=${DISC_EXTRA:-}
+# shellcheck disable=SC2086 # the overrides are words
 wants depth && for d in 4 6 8 10; do
-  cut "$out/depth_${d}mm.yaml" "$pick" $common --set motion.depth=${d}mm
+  cut "$out/depth_${d}mm.yaml" "$pick" $common --set motion.depth=${d}mm $pick_extra
   row depth "$(awk "BEGIN {print $d / 1000}")" 50 0 "$out/depth_${d}mm.yaml"
 done
 wants attack && [[ -f "$out/depth_8mm.yaml" ]] && row attack 0.008 50 0 "$out/depth_8mm.yaml"
 wants attack && for a in 40 60; do
-  cut "$out/attack_${a}.yaml" "$pick" $common --set motion.attack_angle=${a}deg
+  cut "$out/attack_${a}.yaml" "$pick" $common --set motion.attack_angle=${a}deg $pick_extra
   row attack 0.008 "$a" 0 "$out/attack_${a}.yaml"
 done
 wants resolution && for r in ${RADII:-2.5 2.0 1.6}; do
   for seed in ${SEEDS:-1 2}; do
     f="$out/radius_${r}mm_seed${seed}.yaml"
-    cut "$f" "$pick" $common --set rock.radius=${r}mm --set block.seed=$seed
+    cut "$f" "$pick" $common --set rock.radius=${r}mm --set block.seed=$seed $pick_extra
     row resolution 0.008 50 0 "$f" "$(awk "BEGIN {print $r / 1000}")" "$seed"
   done
 done
@@ -62,7 +70,7 @@ done
 disc="$root/cases/disc_granite/disc.yaml"
 wants spacing && for s in ${SPACINGS:-40 60 80}; do
   cut "$out/spacing_${s}mm.yaml" "$disc" --set motion.spacing=${s}mm --set rock.radius=2.5mm \
-    --set block.width=150mm --set output.snapshots=0 --threads "$threads"
+    --set block.width=150mm --set output.snapshots=0 --threads "$threads" $disc_extra
   row spacing 0.006 0 "$(awk "BEGIN {print $s / 1000}")" "$out/spacing_${s}mm.yaml"
 done
 # Depth exponent: least squares of log F_c against log d.
