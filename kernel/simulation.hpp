@@ -196,6 +196,7 @@ class Simulation {
   struct SpectralRecord {
     long estimates = 0;
     double ratio_min = 0.0, ratio_max = 0.0;
+    int last_build = 0;  ///< rebuilds() at the latest estimate; the interval counts from it
   };
   const SpectralRecord& spectral_record() const { return spectral_record_; }
   /// The assembled linear system of the current lists (kernel/time_step_spectral.hpp),

@@ -115,6 +115,7 @@ void Simulation::estimate_spectral_ratio(double element_omega) {
   auto& r = spectral_record_;
   r.ratio_min = r.estimates == 0 ? spectral_ratio_ : std::min(r.ratio_min, spectral_ratio_);
   r.ratio_max = std::max(r.ratio_max, spectral_ratio_);
+  r.last_build = rebuilds_;
   ++r.estimates;
 }
 

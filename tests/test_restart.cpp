@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cutting/cut_run.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/config_node.hpp"
 #include "test_helpers.hpp"
 
@@ -111,6 +112,34 @@ INSTANTIATE_TEST_SUITE_P(Layers, RestartBoundary, ::testing::Values(false, true)
 // and the builds since the estimate are part of the state (checkpoints fall inside intervals).
 class RestartSpectral : public ::testing::TestWithParam<int> {};
 
+namespace {
+
+// The same steps alone do not show the interval's place was restored: where the ratio has not
+// changed since the last estimate, a restore that lost it re-estimates the same ratio. The
+// schedule does show it. Estimates run at builds 1, 1 + k, 1 + 2k, ...; a restore inside an
+// interval that lost the reused ratio or the builds since the estimate would start a new one.
+void expect_schedule_kept(const std::string& checkpoint, int k, const cutting::CutResult& whole,
+                          const cutting::CutResult& continued) {
+  long builds = 0, since = -1;
+  rockdem::io::read_checkpoint(checkpoint, [&](kernel::StateVisitor& v) {
+    v.group("simulation", [&] {
+      v.value("rebuilds", builds);
+      v.value("builds_since_spectral", since);
+    });
+  });
+  ASSERT_EQ(since, (builds - 1) % k) << "the saved schedule: estimates at builds 1 + m k";
+  // Inside an interval and not at its last build, so that the next build is not an estimate
+  // of the right schedule anyway.
+  ASSERT_GE(since, 1) << "move the checkpoint: it falls at an estimate";
+  ASSERT_LE(since, k - 2) << "move the checkpoint: the next build estimates anyway";
+  ASSERT_GE(continued.spectral.estimates, 1) << "no estimate after the restore to test";
+  EXPECT_EQ(continued.spectral.last_build, whole.spectral.last_build);
+  const long first_after = builds + (k - since);
+  EXPECT_EQ(continued.spectral.estimates, (whole.spectral.last_build - first_after) / k + 1);
+}
+
+}  // namespace
+
 TEST_P(RestartSpectral, TimeStepContinuesBitForBit) {
   const int interval = GetParam();
   const auto dir = ts::scratch("restart-spectral-" + std::to_string(interval));
@@ -131,6 +160,7 @@ TEST_P(RestartSpectral, TimeStepContinuesBitForBit) {
   EXPECT_TRUE(continued.restarted);
   EXPECT_LT(continued.spectral.estimates, whole.spectral.estimates) << "counted from the restore";
   expect_same(whole, continued);
+  if (interval > 1) expect_schedule_kept(files.restart, interval, whole, continued);
 }
 
 INSTANTIATE_TEST_SUITE_P(Interval, RestartSpectral, ::testing::Values(1, 7));
