@@ -31,10 +31,14 @@ case-paper: build-app
 # (two-thread processes side by side made the suite 2-3x slower).
 TEST_ENV := OMP_NUM_THREADS=1
 # Short allocation stack traces, no fill and a small quarantine: the kernel allocates per step
-# and ASan's defaults made that the bottleneck. Leak checking stays on, less the OpenMP
-# runtime's own blocks (tests/lsan.supp).
-SAN_TEST_ENV := $(TEST_ENV) ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16 \
-  UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp
+# and ASan's defaults made that the bottleneck. Leak checking stays on, with no suppression.
+# LLVM 14's OpenMP runtime loses the blocks of a "hot" thread team that it resizes (tests that
+# compare 3, 5 or 7 threads against 1), which LeakSanitizer reports; hot teams off
+# (KMP_HOT_TEAMS_MAX_LEVEL=0) it frees them. The suppression used before, leak:libomp.so, also
+# hid any leak of ours allocated inside a parallel region, whose stack passes through libomp.
+SAN_TEST_ENV := $(TEST_ENV) KMP_HOT_TEAMS_MAX_LEVEL=0 \
+  ASAN_OPTIONS=malloc_context_size=4:max_malloc_fill_size=0:quarantine_size_mb=16 \
+  UBSAN_OPTIONS=print_stacktrace=1
 
 test: build
 	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
