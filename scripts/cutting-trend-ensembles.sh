@@ -12,7 +12,11 @@
 #               (mm; default 1.6 1.25); reuses the resolution studies' cuts (same folders)
 #   spacing     the disc case (cases/disc_granite/disc.yaml) at SPACINGS (mm; default 40 60 80)
 #               and sphere radius SPACING_RADIUS (mm; default 2.5, stop 17's table; stop 40
-#               added 2, written as cutting_spacing150_r2.csv)
+#               added 2, written as cutting_spacing150_r2.csv). On the case's 150 mm block the
+#               damage of an 80 mm spacing reaches the held sides (stop 52); SPACING_MARGIN
+#               (mm) makes each block that much wider than its spacing instead, so that both
+#               passes have the same rock beside them at every spacing (folders s<S>_m<M>,
+#               files cutting_spacing_m<M>...)
 #   disc_resolution  the disc case at its 60 mm spacing and DISC_RADII (mm; default 2.5 2; the
 #               spacing study's radius, 2.5 mm, is its point; the case itself is at 2 mm since
 #               stop 40, and every disc cut here names its radius)
@@ -57,13 +61,17 @@ run_pick() {  # depth attack radius
     "$seeds" "$jobs" > /dev/null
 }
 # folder for a disc cut at spacing (mm) and radius (mm, 2.5 unless given)
-disc_folder() {
-  if [[ ${2:-2.5} == 2.5 ]]; then echo "$out/s$1"; else echo "$out/s$1_r$2"; fi
+disc_folder() {  # spacing [radius [spacing]]
+  local margin=""
+  [[ -n ${SPACING_MARGIN:-} && ${3:-} == spacing ]] && margin="_m$SPACING_MARGIN"
+  if [[ ${2:-2.5} == 2.5 ]]; then echo "$out/s$1$margin"; else echo "$out/s$1${margin}_r$2"; fi
 }
-run_disc() {  # spacing [radius]
+run_disc() {  # spacing [radius [spacing: the spacing study, whose block follows SPACING_MARGIN]]
   [[ ${COLLECT_ONLY:-0} == 1 ]] && return 0
   # The radius is always named: the case's own is 2 mm since stop 40, the tables' default 2.5.
   local extra="--set motion.spacing=$1mm --set rock.radius=${2:-2.5}mm ${DISC_EXTRA:-}"
+  [[ -n ${SPACING_MARGIN:-} && ${3:-} == spacing ]] &&
+    extra+=" --set block.width=$(($1 + SPACING_MARGIN))mm"
   CASE=cases/disc_granite/disc.yaml EXTRA="$extra" VARIANTS=default \
     bash "$ensemble" "$rockdem" "$(disc_folder "$@")" "$disc_seeds" "$jobs" > /dev/null
 }
@@ -206,18 +214,20 @@ wants depth_radii && {
 wants spacing && {
   radius=${SPACING_RADIUS:-2.5}
   tag=$([[ $radius == 2.5 ]] || echo "_r$radius")
-  csv="$out/cutting_spacing150$tag.csv"
+  block=150  # the case's block, or _m<M> with SPACING_MARGIN
+  [[ -n ${SPACING_MARGIN:-} ]] && block=_m$SPACING_MARGIN
+  csv="$out/cutting_spacing$block$tag.csv"
   echo "spacing,seed,rolling_N,normal_N,side_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,spheres,wall_s" > "$csv"
   for s in ${SPACINGS:-40 60 80}; do
-    run_disc "$s" "$radius"
-    disc_rows "$s" "$(disc_folder "$s" "$radius")" >> "$csv"
+    run_disc "$s" "$radius" spacing
+    disc_rows "$s" "$(disc_folder "$s" "$radius" spacing)" >> "$csv"
   done
-  summary="$out/spacing${tag}_summary.csv"
+  summary="$out/spacing${block/150/}${tag}_summary.csv"
   echo "spacing,n,rolling_N,rolling_se_N,normal_N,normal_se_N,first_rolling_N,first_normal_N,csm_rolling_N,csm_normal_N,wall_s" > "$summary"
   summarize "$csv" 6 7 8 9 11 >> "$summary"
   echo "== spacing (second pass; first pass in intact rock)"; column -s, -t "$summary"
-  plot "$out/cutting_spacing150$tag.png" \
-    "Disc cutter, granite, 6 mm, r = $radius mm: mean forces of the second pass against spacing (mean +- s.e.)" \
+  plot "$out/cutting_spacing$block$tag.png" \
+    "Disc cutter, granite, 6 mm, r = $radius mm${SPACING_MARGIN:+, block S + $SPACING_MARGIN mm}: forces against spacing (mean +- s.e.)" \
     'spacing (mm)' "[35:85] [0:] '$summary' every ::1 using 1:(\$5/1e3):(\$6/1e3) with yerrorlines title 'DEM normal, second pass', \
       '' every ::1 using 1:(\$8/1e3) with points pt 7 title 'DEM normal, first pass (mean)', \
       '' every ::1 using 1:(\$3/1e3):(\$4/1e3) with yerrorlines title 'DEM rolling, second pass', \
