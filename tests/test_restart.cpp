@@ -107,11 +107,6 @@ TEST_P(RestartBoundary, CutContinuedFromItsCheckpointMatchesTheUninterruptedRun)
 INSTANTIATE_TEST_SUITE_P(Layers, RestartBoundary, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "absorbing" : "held"; });
 
-// The spectral step is a function of the state at each neighbour build and nothing else, so a
-// restored run steps exactly as the uninterrupted one; with a longer interval the reused ratio
-// and the builds since the estimate are part of the state (checkpoints fall inside intervals).
-class RestartSpectral : public ::testing::TestWithParam<int> {};
-
 namespace {
 
 // The same steps alone do not show the interval's place was restored: where the ratio has not
@@ -139,6 +134,11 @@ void expect_schedule_kept(const std::string& checkpoint, int k, const cutting::C
 }
 
 }  // namespace
+
+// The spectral step is a function of the state at each neighbour build and nothing else, so a
+// restored run steps exactly as the uninterrupted one; with a longer interval the reused ratio
+// and the builds since the estimate are part of the state (checkpoints fall inside intervals).
+class RestartSpectral : public ::testing::TestWithParam<int> {};
 
 TEST_P(RestartSpectral, TimeStepContinuesBitForBit) {
   const int interval = GetParam();
