@@ -47,7 +47,6 @@ pick="$root/cases/pick_sandstone/linear.yaml"
 common="--set block.width=80mm --set block.height=40mm --set output.snapshots=0 --threads $threads"
 pick_extra=${PICK_EXTRA:-}
 disc_extra=${DISC_EXTRA:-}
-# shellcheck disable=SC2086 # the overrides are words
 wants depth && for d in 4 6 8 10; do
   cut "$out/depth_${d}mm.yaml" "$pick" $common --set motion.depth=${d}mm $pick_extra
   row depth "$(awk "BEGIN {print $d / 1000}")" 50 0 "$out/depth_${d}mm.yaml"

@@ -15,20 +15,15 @@ not interact at the disc case's 60 mm spacing: docs/cutting.md, "Stop 42"). docs
       data/benchmark/cutting_ensemble_absorbing150.csv absorbing
 """
 import csv
-import math
 import sys
+
+from ensemble_stats import mean_sd, ratio_of_means
 
 
 def rows(path, variant):
     with open(path) as f:
         lines = [line for line in f if not line.startswith("#")]
     return {int(r["seed"]): r for r in csv.DictReader(lines) if r["variant"] == variant}
-
-
-def mean_sd(x):
-    m = sum(x) / len(x)
-    sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
-    return m, sd, sd / math.sqrt(len(x))
 
 
 def forces(passes):
@@ -51,12 +46,10 @@ def value(row, columns):
 
 
 def comparison(b, o, base_name, other_name):
-    mb, sb, eb = mean_sd(b)
-    mo, so, eo = mean_sd(o)
+    mb, _, eb = mean_sd(b)
+    mo, _, eo = mean_sd(o)
     mr, sr, er = mean_sd([y / x - 1.0 for x, y in zip(b, o)])
-    corr = sum((x - mb) * (y - mo) for x, y in zip(b, o)) / ((len(b) - 1) * sb * so)
-    # The ratio of the means to first order: both relative errors, less their covariance.
-    ratio_error = math.sqrt((eb / mb) ** 2 + (eo / mo) ** 2 - 2 * corr * (eb / mb) * (eo / mo))
+    _, ratio_error, corr = ratio_of_means(b, o)
     return (f"{base_name} {mb / 1e3:.2f} +- {eb / 1e3:.2f} kN, {other_name} "
             f"{mo / 1e3:.2f} +- {eo / 1e3:.2f} kN; paired {100 * mr:+.1f} +- {100 * er:.1f} % "
             f"(per packing {100 * sr:.1f} %), ratio of means {100 * (mo / mb - 1):+.1f} +- "

@@ -13,8 +13,9 @@ block as long as the packing generator is unchanged). docs/cutting.md, "Stop 52"
       data/benchmark/trends_stop52/cutting_depth150.csv
 """
 import csv
-import math
 import sys
+
+from ensemble_stats import mean_sd, ratio_of_means
 
 FORCES = ["cutting_N", "rolling_N", "normal_N", "first_rolling_N", "first_normal_N"]
 
@@ -30,25 +31,6 @@ def read(path):
     return study, reader.fieldnames, table
 
 
-def mean_se(x):
-    m = sum(x) / len(x)
-    if len(x) < 2:
-        return m, 0.0, 0.0
-    sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
-    return m, sd, sd / math.sqrt(len(x))
-
-
-def ratio_of_means(a, b):
-    """(ratio - 1, its standard error) of mean(b) / mean(a) over paired samples."""
-    ma, sa, ea = mean_se(a)
-    mb, sb, eb = mean_se(b)
-    corr = 0.0
-    if len(a) > 1 and sa > 0 and sb > 0:
-        corr = sum((x - ma) * (y - mb) for x, y in zip(a, b)) / ((len(a) - 1) * sa * sb)
-    error = math.sqrt(max(0.0, (ea / ma) ** 2 + (eb / mb) ** 2 - 2 * corr * (ea / ma) * (eb / mb)))
-    return mb / ma - 1.0, error * mb / ma
-
-
 def main(argv):
     if len(argv) != 3:
         sys.exit(__doc__)
@@ -61,8 +43,9 @@ def main(argv):
         for c in columns:
             a = [float(old[point][s][c]) for s in seeds]
             b = [float(new[point][s][c]) for s in seeds]
-            (ma, _, ea), (mb, _, eb) = mean_se(a), mean_se(b)
-            change, error = ratio_of_means(a, b)
+            (ma, _, ea), (mb, _, eb) = mean_sd(a), mean_sd(b)
+            change, relative, _ = ratio_of_means(a, b)
+            error = relative * (1.0 + change)  # of the ratio itself
             print(f"  {point:g}  {c:16s} old {ma / 1e3:7.2f} +- {ea / 1e3:5.2f} kN   "
                   f"new {mb / 1e3:7.2f} +- {eb / 1e3:5.2f} kN   "
                   f"change {100 * change:+6.1f} +- {100 * error:4.1f} %   ({len(seeds)} packings)")
