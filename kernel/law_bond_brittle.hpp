@@ -18,8 +18,10 @@ struct BondBrittleParams {
   double R_n;                  ///< tensile strength of the bond [N]
   double R_T;                  ///< shear strength of the bond [N]
   double viscous_ratio = 0.0;  ///< normal viscous damping as a fraction of critical [-]
-  /// Opt-in Mohr-Coulomb shear strength: R_T + shear_friction x compressive normal force
-  /// (as Yade's JCFpm bonds); 0, the seed paper's constant R_T [-].
+  /// Opt-in Mohr-Coulomb shear strength R_T - shear_friction x F_n, F_n the signed normal
+  /// force (positive in tension): compression strengthens the bond and tension weakens it,
+  /// down to no shear strength at F_n = R_T / shear_friction, as the envelope of Yade's JCFpm
+  /// bonds (Scholtes & Donze 2013). 0, the seed paper's constant R_T [-].
   double shear_friction = 0.0;
 };
 
@@ -50,8 +52,8 @@ inline BondResult bond_brittle_force(const BondBrittleParams& p, const PairKinem
   r.force_on_i = normal_total * k.normal + shear_force;
   if (r.normal_force > p.R_n)
     r.failure = BondFailure::kTensile;  // eq. 14
-  else if (r.shear_force > p.R_T + p.shear_friction * std::max(0.0, -r.normal_force))
-    r.failure = BondFailure::kShear;  // eq. 15
+  else if (r.shear_force > p.R_T + p.shear_friction * (0.0 - r.normal_force))
+    r.failure = BondFailure::kShear;  // eq. 15, with the signed Mohr-Coulomb envelope
   else
     r.failure = BondFailure::kNone;
   return r;

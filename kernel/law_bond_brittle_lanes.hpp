@@ -52,10 +52,9 @@ template <class D>
   const V lever = cross(normal, r.force_on_i);
   r.torque_i = arm_i * lever;
   r.torque_j = arm_j * lever;
-  // Failure, lane by lane as in the scalar law (max(0, -F_n) written out as a select).
+  // Failure, lane by lane as in the scalar law (the signed envelope R_T + mu_b (0 - F_n)).
   const D compression = zero - normal_force;
-  const D shear_strength =
-      D(p.R_T) + D(p.shear_friction) * select(zero < compression, compression, zero);
+  const D shear_strength = D(p.R_T) + D(p.shear_friction) * compression;
   const int tensile = (normal_force > D(p.R_n)).bits();
   const int sheared = (shear_magnitude > shear_strength).bits();
   for (int lane = 0; lane < D::kLanes; ++lane) {

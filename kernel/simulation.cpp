@@ -66,6 +66,7 @@ void Simulation::add_bond(int i, int j) {
   bond_rest_.push_back((p.position[j] - p.position[i]).norm());
   bond_reduced_mass_.push_back(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
   bond_intact_.push_back(1);
+  bond_separated_.push_back(0);
   bonded_to_[i].push_back(static_cast<int>(bonds_.size()) - 1);
   bonded_to_[j].push_back(static_cast<int>(bonds_.size()) - 1);
   ++intact_bonds_;
@@ -73,12 +74,12 @@ void Simulation::add_bond(int i, int j) {
   needs_rebuild_ = true;
 }
 
-void Simulation::release_bond(std::size_t b) {
+void Simulation::release_bond(std::size_t b, const Vec3& shear) {
   bond_intact_[b] = 0;
   --intact_bonds_;
   // The pair now interacts by frictional contact from the bond's rest length; it must be on
   // the contact list at once.
-  contacts_.push(bonds_.i[b], bonds_.j[b], Vec3::Zero(), bond_rest_[b]);
+  contacts_.push(bonds_.i[b], bonds_.j[b], shear, bond_rest_[b]);
   contact_gather_dirty_ = true;
   bond_gather_dirty_ = true;  // the bond gather lists intact bonds only
 }
@@ -287,11 +288,11 @@ std::vector<std::pair<int, int>> Simulation::contact_candidates() const {
   const double skin = options_.skin;
   auto pairs = close_pairs(p.position, p.radius, skin, options_.parallel_threshold);
   // A broken bond made across a gap wider than the skin pushes back from its rest length,
-  // beyond the radius sum the grid searches: list it while it is within a skin of that reach,
-  // or it would stop bearing compression at the next build.
+  // beyond the radius sum the grid searches, until it separates: list it while it is within a
+  // skin of that reach, or it would stop bearing compression at the next build.
   const std::size_t found = pairs.size();
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
-    if (bond_intact_[b]) continue;
+    if (bond_intact_[b] || bond_separated_[b]) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
     const double searched = p.radius[i] + p.radius[j] + skin;
     if (bond_rest_[b] <= searched) continue;
@@ -312,6 +313,7 @@ void Simulation::rebuild() {
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto key = [&](std::size_t c) { return std::pair(contacts_.i[c], contacts_.j[c]); };
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return key(a) < key(b); });
+  mark_separated_bonds();
   PairArrays next;
   std::size_t old = 0;
   const bool removals = !removed_.empty();
@@ -322,7 +324,7 @@ void Simulation::rebuild() {
     for (int b : bonded_to_[i]) {
       if (bonds_.i[b] != j && bonds_.j[b] != j) continue;
       if (bond_intact_[b]) bonded = true;
-      reach = bond_rest_[b];
+      if (!bond_separated_[b]) reach = bond_rest_[b];
     }
     if (bonded) continue;
     while (old < order.size() && key(order[old]) < std::pair(i, j)) ++old;
@@ -538,6 +540,22 @@ void Simulation::compute_bond_lanes(const long* b, double dt) {
   for (int l = 0; l < L; ++l) bond_failure_[b[l]] = static_cast<unsigned char>(r.failure[l]);
 }
 
+Vec3 Simulation::coulomb_capped_shear(const Vec3& shear, double overlap) const {
+  const double limit = contact_.friction * contact_.k_n * overlap;
+  const double trial = contact_.k_T * shear.norm();
+  return trial > limit ? Vec3(shear * (limit / trial)) : shear;
+}
+
+void Simulation::mark_separated_bonds() {
+  const auto& p = particles_;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int i = contacts_.i[c], j = contacts_.j[c];
+    if (contacts_.reach[c] != p.radius[i] + p.radius[j]) continue;
+    for (int b : bonded_to_[i])
+      if ((bonds_.i[b] == j || bonds_.j[b] == j) && !bond_intact_[b]) bond_separated_[b] = 1;
+  }
+}
+
 void Simulation::break_bonds() {
   const auto& p = particles_;
   const bool listed = !asleep_.empty();
@@ -549,15 +567,19 @@ void Simulation::break_bonds() {
     const Vec3 point =
         p.position[i] + (p.position[j] - p.position[i]) * p.radius[i] / (p.radius[i] + p.radius[j]);
     breaks_.push_back({time_, point, static_cast<BondFailure>(bond_failure_[b]), i, j});
-    // A compressed bond's normal spring carries on as its contact (same reach and stiffness);
-    // the rest of its energy is released.
+    // A compressed bond's normal spring carries on as its contact (same reach and stiffness),
+    // and its shear spring at most up to the contact's Coulomb limit: a bond sheared off
+    // under compression slides on at mu F_n, with no jump to zero. The rest of its energy is
+    // released.
     const double u = (p.position[j] - p.position[i]).norm() - bond_rest_[b];
+    const Vec3 kept_shear = u < 0.0 ? coulomb_capped_shear(bonds_.shear[b], -u) : Vec3::Zero();
     broken_energy_ += bond_brittle_energy(options_.bond, u, bonds_.shear[b]) -
-                      (u < 0.0 ? 0.5 * contact_.k_n * u * u : 0.0);
+                      (u < 0.0 ? 0.5 * contact_.k_n * u * u : 0.0) -
+                      0.5 * contact_.k_T * kept_shear.squaredNorm();
     bonds_.force[b].setZero();
     bonds_.torque_i[b].setZero();
     bonds_.torque_j[b].setZero();
-    release_bond(b);
+    release_bond(b, kept_shear);
     // A listed bond has an awake end, so its contact is active too.
     if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);
   }
@@ -594,6 +616,15 @@ void Simulation::compute_contact_forces() {
     }
     for (int k = 0; k < gone; ++k) {
       const long c = apart[k];
+      // Apart from both its installed reach and the touch of the two surfaces, a broken bond
+      // or a slit pair has separated: from now on it touches only when the surfaces do, as any
+      // new contact (Yade's JCFpm deletes such an interaction). No force acts either way, so
+      // nothing jumps. Per contact: the same for any split of the loop.
+      const int ci = contacts_.i[c], cj = contacts_.j[c];
+      const double touch = p.radius[ci] + p.radius[cj];
+      if (contacts_.reach[c] != touch &&
+          (p.position[cj] - p.position[ci]).squaredNorm() >= touch * touch)
+        contacts_.reach[c] = touch;
       contacts_.work[c] = 0.0;
       contacts_.shear[c].setZero();
       contacts_.rolling[c].setZero();
@@ -1090,6 +1121,7 @@ std::size_t Simulation::memory_bytes() const {
                   bytes(p.orientation) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia) +
                   bytes(p.fixed) + bytes(position_at_rebuild_) + bytes(damping_work_);
   b += bytes(bonds_) + bytes(bond_rest_) + bytes(bond_reduced_mass_) + bytes(bond_intact_) +
+       bytes(bond_separated_) +
        bytes(bond_failure_) + bytes(bond_gather_start_) + bytes(bond_gather_);
   for (const auto& list : bonded_to_) b += bytes(list) + sizeof(list);
   b += bytes(contacts_) + bytes(contact_gather_start_) + bytes(contact_gather_);

@@ -50,11 +50,13 @@ struct PairArrays {
   std::vector<Vec3> torque_j;  ///< torque on j this step [N m]
   std::vector<double> work;    ///< contacts: energy dissipated by sliding this step [J]
   /// Contacts only: the centre distance below which the pair pushes apart [m]. r_i + r_j,
-  /// except for a broken bond: its rest length, so that the bond's compressive force carries
-  /// on without a jump when it breaks (no energy injected), and so that a bond made across a
-  /// small gap (the cement filling it) still bears compression once broken. Either way the
-  /// response does not depend on the absolute size of the breaking displacement, which keeps
-  /// Huang's scaling exact (docs/scaling.md).
+  /// except for a broken bond or a slit pair until it separates: its rest length, so that the
+  /// bond's compressive force carries on without a jump when it breaks (no energy injected),
+  /// and so that a bond made across a small gap (the cement filling it) still bears
+  /// compression once broken. Either way the response does not depend on the absolute size of
+  /// the breaking displacement, which keeps Huang's scaling exact (docs/scaling.md). Once the
+  /// pair is apart from both its rest length and the touch of its surfaces, it reaches to
+  /// r_i + r_j, as any contact that forms on touch.
   std::vector<double> reach;
   std::vector<Vec3> rolling;  ///< contacts only: rolling moment on i [N m]
   std::size_t size() const { return i.size(); }
@@ -67,7 +69,10 @@ struct PairArrays {
 /// journaled runs of an older kernel are simulated again rather than reused. 2: local damping
 /// takes the velocity at t and the critical step includes it. 3: the slit-pair draw mixes the
 /// seed first (kernel/pair_draw.hpp), so every slit packing changed; plain-model runs did not.
-inline constexpr int kResultsRevision = 3;
+/// 4: a bond sheared off under compression slides on at the Coulomb limit, a broken or slit
+/// pair that separates touches again only at r_i + r_j, the Mohr-Coulomb bond envelope is
+/// signed, and the element bound takes the contact lever and the rolling spring.
+inline constexpr int kResultsRevision = 4;
 
 /// Wall time spent in each pass of step() since the start [s]; what `rockdem bench` reports.
 struct PassSeconds {
@@ -251,8 +256,14 @@ class Simulation {
   BondArraysView bond_arrays_view();
   void break_bonds();
   /// Turns intact bond b into a frictional contact reaching to its rest length (a break or a
-  /// slit); the caller resizes the contact outputs.
-  void release_bond(std::size_t b);
+  /// slit) with the given shear history [m]; the caller resizes the contact outputs.
+  void release_bond(std::size_t b, const Vec3& shear = Vec3::Zero());
+  /// A broken bond's shear displacement [m] scaled down to the Coulomb limit of its contact at
+  /// this overlap [m] (mu k_n overlap / k_T), or unchanged below it.
+  Vec3 coulomb_capped_shear(const Vec3& shear, double overlap) const;
+  /// Flags the broken bonds whose contact has separated (its reach back at the radius sum,
+  /// compute_contact_forces): they reach to their rest length no more.
+  void mark_separated_bonds();
   void compute_contact_forces();
   void compute_contact(long c, double dt);
   template <class D>
@@ -296,6 +307,8 @@ class Simulation {
   std::vector<double> bond_rest_;
   std::vector<double> bond_reduced_mass_;
   std::vector<unsigned char> bond_intact_;
+  // Per bond: broken, and its contact has since separated; it then touches at the radius sum.
+  std::vector<unsigned char> bond_separated_;
   std::vector<unsigned char> bond_failure_;  // per step: BondFailure of each bond
   std::vector<int> bond_gather_start_, bond_gather_;
   std::vector<std::vector<int>> bonded_to_;  // per particle: bond indices (for exclusion)

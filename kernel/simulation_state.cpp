@@ -134,6 +134,7 @@ void Simulation::visit_state(StateVisitor& v) {
     visit_pairs(v, bonds_);
     if (bonds_.i != i || bonds_.j != j) throw StateMismatch("the bonds differ from this scene's");
     same_length(v, "intact", bond_intact_);
+    same_length(v, "separated", bond_separated_);
     v.array("failure", bond_failure_);  // per-step scratch, sized at the first step
     v.value("intact_count", intact_bonds_);
   });

@@ -10,25 +10,42 @@
 namespace rockdem::kernel {
 
 double Simulation::element_max_frequency() const {
+  const auto& p = particles_;
   std::vector<InteractionStiffness> list;
   list.reserve(intact_bonds_ + contacts_.size());
   const double k_n = options_.bond.k_n, k_T = options_.bond.k_T;
+  // The lever of a pair is its centre distance shared in proportion to the radii: longer than
+  // the radius for a pair bonded across a gap. It is taken at the bond's rest length and at a
+  // contact's reach (where it touches), never shorter than the radius: fixed for a pair, so
+  // the step does not depend on when the lists are built, and an upper bound while an overlap
+  // grows (a bond stretches by its breaking strain at most, under 1 %).
+  auto sphere_pair = [&](int i, int j, double length, double k_roll) {
+    const double stretch = std::max(1.0, length / (p.radius[i] + p.radius[j]));
+    return InteractionStiffness{i, j, k_n, k_T, stretch * p.radius[i], stretch * p.radius[j],
+                                k_roll};
+  };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b]) list.push_back({bonds_.i[b], bonds_.j[b], k_n, k_T});
-  for (std::size_t c = 0; c < contacts_.size(); ++c)
-    list.push_back({contacts_.i[c], contacts_.j[c], k_n, k_T});
+    if (bond_intact_[b]) list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], bond_rest_[b], 0.0));
+  const bool rolling = options_.rolling_friction > 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int i = contacts_.i[c], j = contacts_.j[c];
+    const double r = rolling_radius(p.radius[i], p.radius[j]);
+    list.push_back(sphere_pair(i, j, contacts_.reach[c], rolling ? k_T * r * r : 0.0));
+  }
+  // Walls and tools touch a sphere within its radius: the radius bounds the lever.
   for (const auto& w : walls_)
-    for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness});
+    for (int a : w.candidates)
+      list.push_back({a, -1, w.stiffness, w.shear_stiffness, p.radius[a]});
   for (const auto& t : tools_)
-    for (int a : t.candidates) list.push_back({a, -1, t.stiffness, t.shear_stiffness});
+    for (int a : t.candidates)
+      list.push_back({a, -1, t.stiffness, t.shear_stiffness, p.radius[a]});
   // An anchor acts at the centre: a spring to ground with no lever, so no rotational mode.
   for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
-    list.push_back({anchors_.sphere[k], -1, anchors_.params[k].stiffness.maxCoeff(), 0.0});
+    list.push_back({anchors_.sphere[k], -1, anchors_.params[k].stiffness.maxCoeff(), 0.0, 0.0});
   // The spectral estimate is taken relative to the element bound (update_time_step).
   const auto estimate = options_.estimate == TimeStepEstimate::kPair ? TimeStepEstimate::kPair
                                                                      : TimeStepEstimate::kElement;
-  return estimate_max_frequency(list, particles_.mass, particles_.inertia, particles_.radius,
-                                estimate);
+  return estimate_max_frequency(list, p.mass, p.inertia, estimate);
 }
 
 std::vector<LinearInteraction> Simulation::linear_interactions() const {

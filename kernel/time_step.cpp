@@ -7,16 +7,25 @@
 
 namespace rockdem::kernel {
 
-double interaction_frequency(double k_n, double k_T, double mi, double Ji, double ri, double mj,
-                             double Jj, double rj) {
-  const double inv_m = 1.0 / mi + (mj > 0.0 ? 1.0 / mj : 0.0);
-  const double inv_rot = ri * ri / Ji + (Jj > 0.0 ? rj * rj / Jj : 0.0);
-  return std::sqrt(std::max(k_n * inv_m, k_T * (inv_m + inv_rot)));
+double interaction_frequency(double k_n, double k_T, double mi, double Ji, double ai, double mj,
+                             double Jj, double aj, double k_roll) {
+  const bool second = mj > 0.0;  // a wall or a tool: infinite mass and inertia
+  const double inv_m = 1.0 / mi + (second ? 1.0 / mj : 0.0);
+  const double inv_rot = ai * ai / Ji + (second ? aj * aj / Jj : 0.0);
+  double tangential = k_T * (inv_m + inv_rot);
+  if (k_roll > 0.0) {
+    const double rolling = k_roll * (1.0 / Ji + (second ? 1.0 / Jj : 0.0));
+    const double coupling = (second ? aj / Jj : 0.0) - ai / Ji;
+    const double half_sum = 0.5 * (tangential + rolling), half_diff = 0.5 * (tangential - rolling);
+    tangential =
+        half_sum + std::sqrt(half_diff * half_diff + k_T * k_roll * coupling * coupling);
+  }
+  return std::sqrt(std::max(k_n * inv_m, tangential));
 }
 
 double estimate_max_frequency(std::span<const InteractionStiffness> interactions,
                               std::span<const double> mass, std::span<const double> inertia,
-                              std::span<const double> radius, TimeStepEstimate estimate) {
+                              TimeStepEstimate estimate) {
   std::vector<int> count(mass.size(), 0);
   if (estimate == TimeStepEstimate::kElement)
     for (const auto& c : interactions) {
@@ -26,15 +35,14 @@ double estimate_max_frequency(std::span<const InteractionStiffness> interactions
   double omega = 0.0;
   for (const auto& c : interactions) {
     const double zi = std::max(1, count[c.i]);
-    double mj = 0.0, Jj = 0.0, rj = 0.0;
+    double mj = 0.0, Jj = 0.0;
     if (c.j >= 0) {
       const double zj = std::max(1, count[c.j]);
       mj = mass[c.j] / zj;
       Jj = inertia[c.j] / zj;
-      rj = radius[c.j];
     }
     omega = std::max(omega, interaction_frequency(c.k_n, c.k_T, mass[c.i] / zi, inertia[c.i] / zi,
-                                                  radius[c.i], mj, Jj, rj));
+                                                  c.arm_i, mj, Jj, c.arm_j, c.k_roll));
   }
   return omega;
 }

@@ -59,17 +59,19 @@ Simulation lattice(int n) {
 
 }  // namespace
 
-TEST(SlitInterface, PushesBackFromItsInstalledLengthAcrossAGapAndNeverPulls) {
+// Once it opens past its installed length the slit has separated: like a broken bond, it
+// touches again only where the surfaces do (Yade's JCFpm deletes such an interaction).
+TEST(SlitInterface, PushesBackFromItsInstalledLengthAcrossAGapUntilItOpens) {
   Simulation s = slit_pair();
   EXPECT_EQ(s.intact_bond_count(), 0);
   EXPECT_TRUE(s.breaks().empty());
   const double rest = 2 * kRadius + kGap, squeeze = 1e-3 * kRadius;
   EXPECT_NEAR(normal_force_at(s, rest - squeeze), -kKn * squeeze, 1e-9 * kKn * squeeze);
-  EXPECT_EQ(normal_force_at(s, rest + squeeze), 0.0);  // no tension
-  // Far apart and back: each move rebuilds the lists with the surfaces a gap of more than a
-  // skin apart, so only the slit's own reach keeps the pair listed.
-  EXPECT_EQ(normal_force_at(s, rest + kRadius), 0.0);
   EXPECT_NEAR(normal_force_at(s, rest - 2 * squeeze), -2 * kKn * squeeze, 1e-9 * kKn * squeeze);
+  EXPECT_EQ(normal_force_at(s, rest + squeeze), 0.0);  // no tension; now separated
+  EXPECT_EQ(normal_force_at(s, rest - 2 * squeeze), 0.0);
+  EXPECT_EQ(normal_force_at(s, rest + kRadius), 0.0);
+  EXPECT_NEAR(normal_force_at(s, 2 * kRadius - squeeze), -kKn * squeeze, 1e-9 * kKn * squeeze);
   EXPECT_TRUE(s.breaks().empty());
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -397,4 +398,107 @@ TEST(SpectralEstimate, NegativeParallelThresholdNamesTheField) {
   o.parallel_threshold = -1;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("parallel_threshold"), std::string::npos) << error;
+}
+
+namespace {
+
+// An n^3 simple-cubic lattice of bonded springs (k_T = 0.3 k_n, levers of one radius) with its
+// middle sphere pressed against a tool 30 times stiffer than k_n: a stiff mode localised on one
+// sphere, about sqrt(33) sqrt(k_n/m) against the lattice's top of about 2 sqrt(3 k_n/m).
+SpringLattice lattice_against_a_stiff_tool(int n) {
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
+  SpringLattice l;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z)
+        for (int axis = 0; axis < 3; ++axis) {
+          Vec3 next(x, y, z);
+          next[axis] += 1;
+          if (next[axis] >= n) continue;
+          LinearInteraction s;
+          s.i = index(x, y, z);
+          s.j = index(int(next.x()), int(next.y()), int(next.z()));
+          s.normal = Vec3::Unit(axis);
+          s.arm_i = s.arm_j = kRadius;
+          s.k_n = kStiffness;
+          s.k_T = 0.3 * kStiffness;
+          l.springs.push_back(s);
+        }
+  LinearInteraction tool;
+  tool.i = index(n / 2, n / 2, n / 2);
+  tool.normal = Vec3(1, 2, 2) / 3.0;
+  tool.arm_i = kRadius;
+  tool.k_n = 30.0 * kStiffness;
+  tool.k_T = 0.3 * tool.k_n;
+  l.springs.push_back(tool);
+  l.mass.assign(n * n * n, m);
+  l.inertia.assign(n * n * n, J);
+  l.fixed.assign(n * n * n, 0);
+  return l;
+}
+
+// The largest eigenvalue of M^-1 K for the springs, assembled dense (small systems only).
+double dense_max_eigenvalue(const SpringLattice& l) {
+  const auto n = static_cast<Eigen::Index>(l.mass.size());
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 * n, 6 * n);
+  for (const auto& s : l.springs) {
+    // The contact point's relative displacement d = B q, q the pair's 12 (or 6) coordinates.
+    const auto skew = [](const Vec3& a) {
+      Eigen::Matrix3d m;
+      m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+      return m;
+    };
+    const Eigen::Matrix3d project = s.normal * s.normal.transpose();
+    const Eigen::Matrix3d springs =
+        s.k_n * project + s.k_T * (Eigen::Matrix3d::Identity() - project);
+    // d = u_j - u_i - (arm_i theta_i + arm_j theta_j) x n = u_j - u_i + n x (arm theta)
+    std::vector<std::pair<Eigen::Index, Eigen::Matrix3d>> blocks;
+    blocks.push_back({6 * s.i, -Eigen::Matrix3d::Identity()});
+    blocks.push_back({6 * s.i + 3, s.arm_i * skew(s.normal)});
+    if (s.j >= 0) {
+      blocks.push_back({6 * s.j, Eigen::Matrix3d::Identity()});
+      blocks.push_back({6 * s.j + 3, s.arm_j * skew(s.normal)});
+    }
+    for (const auto& [a, Ba] : blocks)
+      for (const auto& [b, Bb] : blocks) K.block<3, 3>(a, b) += Ba.transpose() * springs * Bb;
+  }
+  Eigen::VectorXd inv_sqrt(6 * n);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    inv_sqrt.segment<3>(6 * a).setConstant(1.0 / std::sqrt(l.mass[a]));
+    inv_sqrt.segment<3>(6 * a + 3).setConstant(1.0 / std::sqrt(l.inertia[a]));
+  }
+  const Eigen::MatrixXd A = inv_sqrt.asDiagonal() * K * inv_sqrt.asDiagonal();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+}  // namespace
+
+// A few Lanczos steps from a random start may miss a mode that lives on one sphere: the start
+// holds little of it. The estimate must find it all the same: on a small lattice against the
+// dense eigenvalue, on a large one against the stiff sphere's own Rayleigh quotient (its
+// diagonal entry along the tool's normal, which no eigenvalue lies below the top of).
+TEST(SpectralEstimate, FindsAStiffModeLocalisedOnOneSphere) {
+  const SpringLattice small = lattice_against_a_stiff_tool(5);
+  const double exact = std::sqrt(dense_max_eigenvalue(small));
+  const auto e = spectral_max_frequency(small.springs, small.mass, small.inertia, small.fixed);
+  EXPECT_GE(e.omega, exact * (1.0 - 1e-9)) << e.iterations;
+  EXPECT_LE(e.omega, exact * (1.0 + kAtMost)) << e.iterations;
+  const double m = sphere_mass();
+  EXPECT_GT(exact, 5.5 * std::sqrt(kStiffness / m));  // the localised mode, not the lattice's
+  for (int n : {12, 24}) {
+    const SpringLattice large = lattice_against_a_stiff_tool(n);
+    // Along the tool's normal the sphere has the tool's spring, k_n from the bonds along each
+    // axis in proportion to the normal's share of it, and k_T from the others.
+    const Vec3 normal = Vec3(1, 2, 2) / 3.0;
+    double diagonal = 30.0 * kStiffness;
+    for (int axis = 0; axis < 3; ++axis)
+      diagonal += 2.0 * normal[axis] * normal[axis] * kStiffness +
+                  2.0 * (1.0 - normal[axis] * normal[axis]) * 0.3 * kStiffness;
+    const double rayleigh = std::sqrt(diagonal / m);
+    const auto big = spectral_max_frequency(large.springs, large.mass, large.inertia, large.fixed);
+    EXPECT_GE(big.omega, rayleigh) << n << " spheres a side, " << big.iterations << " iterations";
+  }
 }

@@ -254,3 +254,135 @@ TEST(TwoParticle, MohrCoulombBondShearStrengthGrowsWithCompression) {
     EXPECT_NEAR(tangential, expected, 0.005 * expected) << "mu_b " << mu_b;
   }
 }
+
+// A bond sheared off while compressed carries on as a frictional contact already sliding: its
+// tangential force continues at the Coulomb limit mu F_n, with no jump to zero (which would
+// drop the pair's shear resistance at the moment the rock must carry the load on).
+TEST(TwoParticle, ShearFailureUnderCompressionSlidesOnAtTheCoulombLimit) {
+  const double squeeze = 3e-5;  // F_n = k_n squeeze = 30 N, mu F_n = 15 N < R_T = 40 N
+  Simulation s = held_pair(true);
+  s.particles().position[1].x() -= squeeze;
+  orbit_until_break(s);
+  ASSERT_EQ(s.breaks().size(), 1u);
+  ASSERT_EQ(s.breaks()[0].type, BondFailure::kShear);
+  // The step that broke it already acts through the contact, sliding.
+  const auto& q = s.particles();
+  const Vec3 n = (q.position[1] - q.position[0]).normalized();
+  const double f_n = -q.force[0].dot(n);
+  const double f_t = (q.force[0] + f_n * n).norm();
+  EXPECT_NEAR(f_n, kKn * squeeze, 1e-6 * kKn * squeeze);
+  EXPECT_NEAR(f_t, 0.5 * f_n, 1e-9 * f_n);  // mu = 0.5
+  // And the next steps, still sliding.
+  auto& moving = s.particles();
+  const double d = (moving.position[1] - moving.position[0]).norm(), rate = 2.0;
+  double angle = std::atan2(moving.position[1].y(), moving.position[1].x());
+  for (int k = 0; k < 50; ++k) {
+    moving.velocity[1] = d * rate * Vec3(-std::sin(angle), std::cos(angle), 0);
+    angle += rate * s.time_step();
+    moving.position[1] = d * Vec3(std::cos(angle), std::sin(angle), 0);
+    s.step();
+  }
+  const Vec3 n_later = (q.position[1] - q.position[0]).normalized();
+  const double f_n_later = -q.force[0].dot(n_later);
+  EXPECT_NEAR(f_n_later, kKn * squeeze, 1e-6 * kKn * squeeze);
+  EXPECT_NEAR((q.force[0] + f_n_later * n_later).norm(), 0.5 * f_n_later, 1e-9 * f_n_later);
+  // Energy: what the contact keeps is not booked as released.
+  const double released = s.energy().broken;
+  const double bond_energy = 0.5 * kRt * kRt / kKt + 0.5 * kKn * squeeze * squeeze;
+  const double kept = 0.5 * kKn * squeeze * squeeze + 0.5 * (0.5 * kKn * squeeze) *
+                                                          (0.5 * kKn * squeeze) / kKt;
+  EXPECT_NEAR(released, bond_energy - kept, 0.02 * (bond_energy - kept));
+}
+
+// The signed Mohr-Coulomb envelope (Yade's JCFpm): tension lowers the shear strength,
+// R_T - mu_b F_n with F_n > 0 in tension.
+TEST(TwoParticle, MohrCoulombBondShearStrengthFallsInTension) {
+  const double mu_b = 0.5, stretch = 3e-5;  // F_n = 30 N of tension, R_n = 50 N
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  SimulationOptions o = options();
+  o.bond.shear_friction = mu_b;
+  Simulation s(std::move(p), o);
+  s.add_bond(0, 1);
+  s.particles().position[1].x() += stretch;
+  const auto [tangential, normal] = orbit_until_break(s);
+  ASSERT_EQ(s.breaks().size(), 1u);
+  EXPECT_EQ(s.breaks()[0].type, BondFailure::kShear);
+  EXPECT_NEAR(normal, -kKn * stretch, 1e-6 * kKn * stretch);
+  const double expected = kRt - mu_b * kKn * stretch;  // 25 N
+  EXPECT_LE(tangential, expected);
+  EXPECT_NEAR(tangential, expected, 0.005 * expected);
+}
+
+namespace {
+
+// Moves particle 1 to x on the axis, steps once and returns the normal force on 0, positive
+// when the pair pushes apart [N].
+double push_at(Simulation& s, double x) {
+  s.particles().position[1] = Vec3(x, 0, 0);
+  s.invalidate();
+  s.step();
+  return -s.particles().force[0].x();
+}
+
+}  // namespace
+
+// A pair installed across a gap and left unbonded (a slit pair, or a bond broken at rest)
+// bears compression from its installed length, until it separates. Then it is an ordinary pair
+// of spheres: it pushes only once the surfaces touch again, as Yade's JCFpm, which deletes the
+// interaction and makes contacts anew on touch.
+TEST(TwoParticle, SeparatedUnbondedPairTouchesAgainOnlyAtTheSurfaces) {
+  const double gap = 0.4 * kRadius, rest = 2 * kRadius + gap;
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(rest, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  Simulation s(std::move(p), options());
+  s.add_bond(0, 1);
+  ASSERT_EQ(s.release_bonds([](int, int) { return true; }), 1);
+  const double squeeze = 1e-5;
+  EXPECT_NEAR(push_at(s, rest - squeeze), kKn * squeeze, 1e-6 * kKn * squeeze);  // installed
+  EXPECT_EQ(push_at(s, rest + 0.5 * gap), 0.0);  // apart from its rest length and the surfaces
+  EXPECT_EQ(push_at(s, rest - squeeze), 0.0);    // back within the rest length: no touch
+  EXPECT_EQ(s.touching_contacts(), 0);
+  const double overlap = 1e-5;
+  EXPECT_NEAR(push_at(s, 2 * kRadius - overlap), kKn * overlap, 1e-6 * kKn * overlap);
+  // Across a rebuild and far apart, the same: it does not come back to its installed reach.
+  EXPECT_EQ(push_at(s, 3 * rest), 0.0);
+  EXPECT_EQ(push_at(s, rest - squeeze), 0.0);
+}
+
+// A bond across a gap broken in tension falls apart and, like the slit pair, touches again
+// only at the surfaces.
+TEST(TwoParticle, BondBrokenInTensionAcrossAGapTouchesAgainOnlyAtTheSurfaces) {
+  const double gap = 0.4 * kRadius, rest = 2 * kRadius + gap;
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(rest, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  Simulation s(std::move(p), options());
+  s.add_bond(0, 1);
+  const double beyond = 1.5 * kRn / kKn;
+  push_at(s, rest + beyond);
+  ASSERT_EQ(s.breaks().size(), 1u);
+  EXPECT_EQ(s.breaks()[0].type, BondFailure::kTensile);
+  EXPECT_EQ(push_at(s, rest + beyond), 0.0);
+  EXPECT_EQ(push_at(s, rest - 1e-5), 0.0);
+  EXPECT_NEAR(push_at(s, 2 * kRadius - 1e-5), kKn * 1e-5, 1e-6 * kKn * 1e-5);
+}
+
+// A pair bonded while overlapping (rest length below r_i + r_j), broken in tension: once apart
+// from the touch of its surfaces it pushes from r_i + r_j again, with no jump (no force at the
+// moment the reach changes).
+TEST(TwoParticle, OverlappingBondBrokenInTensionTouchesAtTheSurfaces) {
+  const double overlap = 1e-4, rest = 2 * kRadius - overlap;
+  Simulation s = held_pair(true, overlap);
+  push_at(s, rest + 1.5 * kRn / kKn);  // broken, still within the radius sum
+  ASSERT_EQ(s.breaks().size(), 1u);
+  EXPECT_EQ(push_at(s, rest + 1e-5), 0.0);
+  EXPECT_NEAR(push_at(s, rest - 5e-6), kKn * 5e-6, 1e-6 * kKn * 5e-6);  // from its rest length
+  EXPECT_EQ(push_at(s, 2 * kRadius + 1e-6), 0.0);  // apart from the surfaces
+  EXPECT_NEAR(push_at(s, 2 * kRadius - 1e-6), kKn * 1e-6, 1e-6 * kKn * 1e-6);
+}

@@ -10,14 +10,14 @@ pick_linear:
   config: cases/pick_sandstone/linear.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.depth: 5 mm, motion.speed: 2 m/s, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02, damage_depth_p95: 0.05, deepest_tool_overlap: 0.25}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 5412.4573822088441, mean_normal: 6766.5602789577169, broken_bonds: 666, damage_depth_p95: 0.012548943345910855, deepest_tool_overlap: 0.13832805356992783}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 5234.1189111462536, mean_normal: 5208.1021230769884, broken_bonds: 682, damage_depth_p95: 0.013353727990311905, deepest_tool_overlap: 0.22054539923728475}
 pick_drum:
   config: cases/pick_sandstone/pick.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.drum_radius: 0.1 m, motion.depth: 5 mm, motion.speed: 2 m/s, motion.steady_from: 0.3, motion.steady_to: 0.7, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 6356.1871444841399, mean_normal: 6712.6456677420374, broken_bonds: 721}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 3566.6415355746426, mean_normal: 3361.5436909405421, broken_bonds: 623}
 disc_rolling:
   config: cases/disc_granite/disc.yaml
   overrides: {rock.params: ../../data/params/sandstone.yaml, rock.radius: 2 mm, block.length: 60 mm, block.width: 60 mm, block.height: 24 mm, tool.diameter: 150 mm, tool.hub_width: 30 mm, tool.segments: 120, motion.depth: 4 mm, motion.passes: 1, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02, deepest_tool_overlap: 0.25}
-  expected: {particles: 1512, bonds: 5175, mean_cutting: 11764.834766980764, mean_normal: 44579.844936432884, broken_bonds: 1320, deepest_tool_overlap: 0.12601832135950369}
+  expected: {particles: 1512, bonds: 5175, mean_cutting: 13060.999467522726, mean_normal: 51159.580095948339, broken_bonds: 1402, deepest_tool_overlap: 0.16683353854419145}

@@ -10,14 +10,14 @@ ucs:
   config: cases/sandstone/ucs.yaml
   overrides: {specimen.diameter: 8 mm, specimen.height: 16 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, E: 0.002, nu: 0.002, sigma_c: 0.03}
-  expected: {particles: 521, bonds: 1681, E: 3817455833.5847573, nu: 0.17402035090161982, sigma_c: 114097110.55883098}
+  expected: {particles: 521, bonds: 1681, E: 3815595554.798553, nu: 0.1740368069965296, sigma_c: 120753602.63108644}
 brazilian:
   config: cases/sandstone/brazilian.yaml
   overrides: {specimen.diameter: 12 mm, specimen.height: 6 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, sigma_t: 0.03}
-  expected: {particles: 439, bonds: 1421, sigma_t: 37729641.040085457}
+  expected: {particles: 439, bonds: 1421, sigma_t: 36128493.290637143}
 triaxial:
   config: cases/sandstone/triaxial.yaml
   overrides: {specimen.width: 8 mm, specimen.height: 16 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, E: 0.002, nu: 0.002, sigma_1: 0.03, lateral_stress_at_peak: 0.02}
-  expected: {particles: 664, bonds: 2205, E: 3843602311.401185, nu: 0.17129845632698981, sigma_1: 157554297.1984753, lateral_stress_at_peak: 10012334.29388852}
+  expected: {particles: 664, bonds: 2205, E: 3843180252.9700751, nu: 0.17131798035021828, sigma_1: 158598726.80637664, lateral_stress_at_peak: 10009266.182931734}
