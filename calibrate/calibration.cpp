@@ -213,14 +213,28 @@ Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
   return p;
 }
 
+// sigma_t is the mean over the packings whose discs split from their centre (a packing whose
+// discs all crushed has none: NaN); NaN if none did.
+// What the terminal says of a packing's discs that did not split from their centre.
+std::string off_centre_note(int discs) {
+  if (discs == 0) return "";
+  return format("; %d disc%s did not split from the centre and %s left out of sigma_t", discs,
+                discs == 1 ? "" : "s", discs == 1 ? "is" : "are");
+}
+
 DimensionlessMacro mean_of(const std::vector<ProbeResult>& runs) {
   DimensionlessMacro m;
+  int tensile_runs = 0;
   for (const auto& r : runs) {
     m.modulus += r.response.modulus / runs.size();
     m.poisson += r.response.poisson / runs.size();
     m.compressive += r.response.compressive / runs.size();
-    m.tensile += r.response.tensile / runs.size();
+    if (std::isfinite(r.response.tensile)) {
+      m.tensile += r.response.tensile;
+      ++tensile_runs;
+    }
   }
+  m.tensile = tensile_runs > 0 ? m.tensile / tensile_runs : std::nan("");
   return m;
 }
 
@@ -337,11 +351,12 @@ std::vector<std::vector<ProbeResult>> Driver::probe_all(const std::vector<MicroP
 #pragma omp critical(calibration_progress)
     say(
         format("%s s=%.4f q=%.3f seed %llu: E r/k_n %.4f, nu %.4f, sigma_c r2/R_n %.4f, "
-               "sigma_t r2/R_n %.4f (%s %.1f s)",
+               "sigma_t r2/R_n %.4f%s (%s %.1f s)",
                kind == ProbeKind::kElastic ? "elastic " : "strength", m.k_T / m.k_n, m.R_T / m.R_n,
                static_cast<unsigned long long>(seeds[i]), run.response.modulus,
                run.response.poisson, run.response.compressive, run.response.tensile,
-               run.from_journal ? "journal," : "ran", run.seconds));
+               off_centre_note(run.off_centre_discs).c_str(), run.from_journal ? "journal," : "ran",
+               run.seconds));
   });
   for (std::size_t j = 0; j < points.size(); ++j) record_probe(points[j], kind, round, runs[j]);
   return runs;
@@ -382,6 +397,7 @@ DimensionlessMacro Driver::screening_correction() const {
     if (p.kind != ProbeKind::kStrength || p.packings < all) continue;
     all_c += p.mean.compressive;
     screen_c += p.screening_mean.compressive;
+    if (!std::isfinite(p.mean.tensile) || !std::isfinite(p.screening_mean.tensile)) continue;
     all_t += p.mean.tensile;
     screen_t += p.screening_mean.tensile;
   }
@@ -408,7 +424,8 @@ void Driver::refit() {
       const double c = p.mean.compressive * (screened ? draw.compressive : 1.0);
       const double t = p.mean.tensile * (screened ? draw.tensile : 1.0);
       compressive.push_back({q, c, std::sqrt(n) / (0.04 * c), z});
-      tensile.push_back({q, t, std::sqrt(n) / (0.05 * t), z});
+      // Where every disc crushed or cracked off-centre there is no tensile strength to fit.
+      if (std::isfinite(t)) tensile.push_back({q, t, std::sqrt(n) / (0.05 * t), z});
     }
   }
   o_.poisson.fit(nu);
@@ -519,7 +536,7 @@ Achieved achieved_from(const std::vector<ProbeResult>& runs, const MicroParamete
     E.push_back(p.response.modulus * m.k_n / r);
     nu.push_back(p.response.poisson);
     c.push_back(p.response.compressive * m.R_n / (r * r));
-    t.push_back(p.response.tensile * m.R_n / (r * r));
+    if (std::isfinite(p.response.tensile)) t.push_back(p.response.tensile * m.R_n / (r * r));
   }
   return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t), {}, {}};
 }
@@ -561,16 +578,11 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
                     format("%.3g, %.3g]", opt_.stiffness_ratio_min, opt_.stiffness_ratio_max) +
                     "; a wider packing radius ratio or a different friction changes that range";
   else
-    o_.suggestion =
-        "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t "
-        "near 4-5 when every pair within the bonding gap is bonded; slit interfaces reach "
-        "10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, "
-        "slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as "
-        "data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts "
-        "at 9-14x the plain model's force, set by the rolling resistance, docs/cutting.md, "
-        "\"Stop 37\", and is far stronger confined than a typical sandstone, Hoek-Brown m "
-        "about 44 against 17; a triaxial: target in TARGET.yaml checks that, docs/calibration.md, "
-        "\"Triaxial target\")";
+    o_.suggestion = format(
+        "this target's sigma_c/sigma_t of %.2f lies beyond the %.2f that the bonded-sphere "
+        "model reaches at this target's E and nu (at R_T/R_n = %.2f, from the fitted curves): "
+        "the parameters above are the closest point, the least squares of the relative errors",
+        target_ratio, best_ratio, best_q);
   describe_strength_ratio_family();
 }
 
@@ -706,16 +718,9 @@ bool Driver::describe_triaxial_miss() {
       100.0 * g_.tolerance.sigma_1, gain, target_gain,
       hoek_brown_m(o_.verified.sigma_c.mean, t.sigma_3, o_.verified.sigma_1.mean),
       hoek_brown_m(g_.sigma_c, t.sigma_3, t.sigma_1)));
-  std::string option =
-      std::string(too_strong ? "lower" : "raise") +
-      " friction or rolling_friction in TARGET.yaml and calibrate again: on the slit sandstone, "
-      "friction 1 -> 0.5 took the gain from 17.8 to 10.7 and rolling_friction 1 -> 0 to 13.7, "
-      "while sigma_c/sigma_t and nu moved with them";
-  // The bonding gap moved the gain at a nearly constant strength ratio, down to a gap of 0.6.
-  if (opt_.setup.slit_fraction > 0.0)
-    option += std::string(too_strong ? "; a smaller" : "; a larger") +
-              " bond_gap also moves it the same way (0.8 -> 0.6: 17.8 -> 14.0 at sigma_c/sigma_t "
-              "11.1 -> 10.6, nu 0.234 -> 0.254)";
+  std::string option = std::string(too_strong ? "lower" : "raise") +
+                       " friction or rolling_friction in TARGET.yaml and calibrate again: they "
+                       "move the confinement gain, and sigma_c/sigma_t and nu with it";
   option += " (docs/calibration.md, \"Triaxial target\")";
   o_.suggestion = o_.suggestion.empty() ? option : o_.suggestion + "; " + option;
   return true;
@@ -801,9 +806,10 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
           setup.confining_stress > 0.0 ? format(", sigma_1 %.2f MPa", v.sigma_1 / 1e6) : "";
       progress(format(
           "verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
-          "MPa%s (%s %.1f s)",
+          "MPa%s%s (%s %.1f s)",
           static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
-          v.sigma_t / 1e6, confined.c_str(), v.from_journal() ? "journal," : "ran", v.seconds));
+          v.sigma_t / 1e6, confined.c_str(), off_centre_note(v.off_centre_discs).c_str(),
+          v.from_journal() ? "journal," : "ran", v.seconds));
     }
   });
   std::vector<double> E, nu, c, t, confined;
@@ -811,7 +817,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
     E.push_back(r.E);
     nu.push_back(r.nu);
     c.push_back(r.sigma_c);
-    t.push_back(r.sigma_t);
+    if (std::isfinite(r.sigma_t)) t.push_back(r.sigma_t);
     if (setup.confining_stress > 0.0) confined.push_back(r.sigma_1);
     if (runs) *runs += r.tests_run;
     if (seconds) *seconds += r.seconds;

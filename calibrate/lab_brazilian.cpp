@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "calibrate/flat_disc.hpp"
 #include "calibrate/lab_notch.hpp"
 #include "calibrate/lab_scene.hpp"
 
@@ -17,8 +18,10 @@ LabResult run_brazilian(const LabConfig& config) {
   if (notch > 0.0)
     result.notch_bonds = scene.simulation->release_bonds(
         crosses_notch(scene.simulation->particles().position, notch));
+  // The stress at the disc's centre, flats included (calibrate/flat_disc.hpp).
+  const double k = flat_disc_factor(c.flat_angle);
   run_loading(
-      config, scene, [&](double force) { return 2.0 * force / (std::numbers::pi * D * t); },
+      config, scene, [&](double force) { return k * 2.0 * force / (std::numbers::pi * D * t); },
       [](LabSample&) {}, &result);
   result.sigma_t = result.curve[result.peak_index].stress;
   if (notch > 0.0)
@@ -42,6 +45,8 @@ LabResult run_brazilian(const LabConfig& config) {
     for (double r : rho) central += r < 0.5;
     result.prepeak_breaks_central_fraction = static_cast<double>(central) / rho.size();
   }
+  // No break before the peak: nothing started anywhere else either.
+  result.centre_split = !(result.prepeak_breaks_central_fraction < kCentreSplitShare);
   return result;
 }
 

@@ -1,5 +1,7 @@
 #include "calibrate/lab_report.hpp"
 
+#include "calibrate/flat_disc.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -183,7 +185,15 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
       << config.loading.fit_high << YAML::EndSeq << YAML::Key << "samples" << YAML::Value
       << (r.fit_last - r.fit_first) << YAML::EndMap;
   } else {
-    y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t << YAML::Comment("Pa, 2F/(pi D t)");
+    y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t
+      << YAML::Comment("Pa, k 2F/(pi D t), k = " + std::to_string(flat_disc_factor(
+                                                        r.container.flat_angle)) +
+                       " for the flats (Wang et al. 2004)");
+    y << YAML::Key << "centre_split" << YAML::Value << r.centre_split
+      << YAML::Comment(r.centre_split ? "the failure started at the disc's centre"
+                                      : "NOT a tensile strength: the failure started away from "
+                                        "the centre (crushing under the flats or an off-centre "
+                                        "crack)");
     y << YAML::Key << "first_breaks_radius" << YAML::Value << r.first_breaks_radius
       << YAML::Comment("mean rho/R of the first pre-peak breaks; uniform = 0.67");
     y << YAML::Key << "first_breaks_central_fraction" << YAML::Value
@@ -299,7 +309,12 @@ std::string summarize(const LabResult& r) {
       << " MPa), E = " << r.E / 1e9 << " GPa, nu = " << r.nu;
   else
     s << "Brazilian: sigma_t = " << r.sigma_t / 1e6
-      << " MPa (first breaks at rho/R = " << r.first_breaks_radius << ")";
+      << " MPa (first breaks at rho/R = " << r.first_breaks_radius << ")"
+      << (r.centre_split ? ""
+                         : "; the disc did not split from its centre (only " +
+                               std::to_string(static_cast<int>(
+                                   std::round(100.0 * r.prepeak_breaks_central_fraction))) +
+                               " % of the pre-peak breaks within R/2): not a tensile strength");
   if (std::isfinite(r.fracture_toughness))
     s << ", K_I at the peak = " << r.fracture_toughness / 1e6 << " MPa m^0.5";
   s << "  [" << r.particles << " particles, " << r.bonds << " bonds, " << r.steps << " steps, "

@@ -62,6 +62,10 @@ struct LabResult {
   double first_breaks_central_fraction = kNaN;    ///< share of that first tenth within R/2
   double prepeak_breaks_central_fraction = kNaN;  ///< share of pre-peak breaks within R/2
   ///< (a uniform spread over the disc puts 0.25 within R/2)
+  /// Brazilian: the failure started at the centre (prepeak_breaks_central_fraction at least
+  /// kCentreSplitShare, calibrate/flat_disc.hpp); false: the disc crushed under its flats or
+  /// cracked off-centre, and its sigma_t is not a tensile strength.
+  bool centre_split = true;
   /// Notched Brazilian (specimen.notch_length > 0): the bonds released across the notch, and
   /// the mode-I toughness from the peak load in the small-notch limit [Pa m^0.5].
   int notch_bonds = 0;

@@ -1,5 +1,7 @@
 #include "calibrate/probe.hpp"
 
+#include <limits>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -42,7 +44,10 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
 namespace {
 
 struct DiscMean {
-  double sigma_t = 0;  ///< mean over the discs [Pa]
+  /// Mean over the discs that split from their centre [Pa]; NaN if none did: a disc that
+  /// crushed under its flats or cracked off-centre measured no tensile strength.
+  double sigma_t = 0;
+  int off_centre = 0;  ///< discs left out for that
   double seconds = 0, steps = 0;
 };
 
@@ -51,10 +56,14 @@ struct DiscMean {
 DiscMean run_discs(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
                    ProbeKind kind, const std::string& output_stem) {
   DiscMean out;
+  double sum = 0.0;
   for (int k = 0; k < s.discs_per_packing; ++k) {
     LabConfig config = lab_config_for(s, m, disc_seed(seed, k), LabTest::kBrazilian, kind);
     const LabResult disc = run_brazilian(config);
-    out.sigma_t += disc.sigma_t / s.discs_per_packing;
+    if (disc.centre_split)
+      sum += disc.sigma_t;
+    else
+      ++out.off_centre;
     out.seconds += disc.wall_seconds + disc.setup_seconds;
     out.steps += static_cast<double>(disc.steps);
     if (!output_stem.empty()) {
@@ -64,6 +73,8 @@ DiscMean run_discs(const CalibrationSetup& s, const MicroParameters& m, std::uin
       write_lab_result(output_stem + name, config, disc, {"<calibration>", 1, "", {}});
     }
   }
+  const int split = s.discs_per_packing - out.off_centre;
+  out.sigma_t = split > 0 ? sum / split : std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 
@@ -74,10 +85,11 @@ ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::
   if (kind == ProbeKind::kVerify) throw std::logic_error("run_probe: verification is not a probe");
   const std::string key = probe_key(s, m, seed, kind);
   ProbeResult out;
-  if (const auto v = journal.find(key); v && v->size() == 6) {
+  if (const auto v = journal.find(key); v && v->size() == 7) {
     out.response = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
     out.seconds = (*v)[4];
     out.steps = (*v)[5];
+    out.off_centre_discs = static_cast<int>((*v)[6]);
     out.from_journal = true;
     return out;
   }
@@ -89,6 +101,7 @@ ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::
   if (kind == ProbeKind::kStrength) {
     const DiscMean discs = run_discs(s, m, seed, kind, "");
     sigma_t = discs.sigma_t;
+    out.off_centre_discs = discs.off_centre;
     out.seconds += discs.seconds;
     out.steps += discs.steps;
     out.dem_runs = s.tests_per_full_run();
@@ -96,7 +109,8 @@ ProbeResult run_probe(const CalibrationSetup& s, const MicroParameters& m, std::
   const double sigma_c = kind == ProbeKind::kStrength ? ucs.sigma_c : 0.0;
   out.response = to_dimensionless(ucs.E, ucs.nu, sigma_c, sigma_t, m.k_n, m.R_n, s.radius);
   journal.record(key, {out.response.modulus, out.response.poisson, out.response.compressive,
-                       out.response.tensile, out.seconds, out.steps});
+                       out.response.tensile, out.seconds, out.steps,
+                       static_cast<double>(out.off_centre_discs)});
   return out;
 }
 
@@ -149,8 +163,9 @@ VerificationResult run_verification(const CalibrationSetup& s, const MicroParame
                                     const std::string& output_stem) {
   const std::string key = "verify" + probe_key(s, m, seed, ProbeKind::kStrength).substr(8);
   VerificationResult out;
-  if (const auto v = journal.find(key); v && v->size() == 5) {
+  if (const auto v = journal.find(key); v && v->size() == 6) {
     out = {(*v)[0], (*v)[1], (*v)[2], (*v)[3], 0.0, (*v)[4], 0};
+    out.off_centre_discs = static_cast<int>((*v)[5]);
   } else {
     const LabResult ucs = run_verification_test(s, m, seed, LabTest::kUcs, output_stem);
     const DiscMean discs = run_discs(s, m, seed, ProbeKind::kVerify, output_stem);
@@ -161,7 +176,9 @@ VerificationResult run_verification(const CalibrationSetup& s, const MicroParame
            0.0,
            ucs.wall_seconds + ucs.setup_seconds + discs.seconds,
            s.tests_per_full_run()};
-    journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds});
+    out.off_centre_discs = discs.off_centre;
+    journal.record(key, {out.E, out.nu, out.sigma_c, out.sigma_t, out.seconds,
+                         static_cast<double>(out.off_centre_discs)});
   }
   if (s.confining_stress > 0.0) run_verification_triaxial(s, m, seed, journal, output_stem, out);
   return out;

@@ -15,6 +15,9 @@ struct ProbeResult {
   double steps = 0;             ///< time steps of all its tests
   int dem_runs = 0;             ///< laboratory tests this probe ran (0 if journaled)
   bool from_journal = false;
+  /// Brazilian discs left out because they did not split from their centre; with all of them
+  /// left out, response.tensile is NaN (the probe measured no tensile strength).
+  int off_centre_discs = 0;
 };
 
 /// Everything a probe's result depends on, as text: the journal key.
@@ -36,6 +39,9 @@ struct VerificationResult {
   double sigma_1 = 0;  ///< the triaxial test's peak axial stress [Pa]; 0 when none ran
   double seconds = 0;
   int tests_run = 0;  ///< laboratory tests simulated for it (0 if all journaled)
+  /// Discs left out of sigma_t because they did not split from their centre; NaN sigma_t if
+  /// every disc was.
+  int off_centre_discs = 0;
   bool from_journal() const { return tests_run == 0; }  ///< every test read back
 };
 

@@ -352,12 +352,16 @@ TEST(ParamsFile, LoadingControlSurvivesWriteAndRead) {
             rockdem::calibrate::LoadingControl::kRamp);
   EXPECT_EQ(rockdem::calibrate::read_calibrated_rock(path).control,
             rockdem::calibrate::LoadingControl::kRamp);
-  // A shipped file calibrated before the ramp control (stop 36's slit sandstone) keeps the older.
-  const std::string shipped = std::string(ROCKDEM_SOURCE_DIR) + "/data/params/sandstone_slit.yaml";
-  EXPECT_FALSE(YAML::LoadFile(shipped)["loading"]["control"]);
-  EXPECT_EQ(read_params(rockdem::io::ConfigNode::load_file(shipped)).setup.control,
+  // A file without the key was calibrated before the ramp control: it keeps the older one.
+  const std::string older_file = (dir / "older.yaml").string();
+  {
+    YAML::Node written = YAML::LoadFile(path);
+    written["loading"].remove("control");
+    std::ofstream(older_file) << written;
+  }
+  EXPECT_EQ(read_params(rockdem::io::ConfigNode::load_file(older_file)).setup.control,
             rockdem::calibrate::LoadingControl::kOutputSamples);
-  EXPECT_EQ(rockdem::calibrate::read_calibrated_rock(shipped).control,
+  EXPECT_EQ(rockdem::calibrate::read_calibrated_rock(older_file).control,
             rockdem::calibrate::LoadingControl::kOutputSamples);
   // The probes of the two controls are different runs: their journal keys differ.
   auto ramp = small_calibration(10, 1001).setup;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "calibrate/flat_disc.hpp"
 #include "calibrate/lab_brazilian.hpp"
 #include "calibrate/lab_report.hpp"
 #include "calibrate/lab_ucs.hpp"
@@ -121,8 +122,10 @@ TEST(Lab, BrazilianSplitsWithFiniteStrength) {
   EXPECT_EQ(r.stop_reason, "post_peak");
   EXPECT_TRUE(std::isfinite(r.sigma_t));
   EXPECT_GT(r.sigma_t, 1e6);
-  EXPECT_NEAR(r.sigma_t, 2 * r.peak_force / (M_PI * r.container.diameter * r.container.height),
-              1e-6 * r.sigma_t);
+  // The centre's stress on 20-degree flats: 0.960 of the point-load formula's.
+  EXPECT_NEAR(r.sigma_t,
+              0.96029 * 2 * r.peak_force / (M_PI * r.container.diameter * r.container.height),
+              2e-5 * r.sigma_t);
   EXPECT_GT(r.breaks.size(), 0u);
 }
 
@@ -172,6 +175,39 @@ TEST(Lab, BrazilianFailureStartsAtTheCentreWhenShearIsStronger) {
       LabTest::kBrazilian);
   const auto r = calibrate::run_brazilian(config);
   EXPECT_GT(r.prepeak_breaks_central_fraction, 0.5);
+  EXPECT_TRUE(r.centre_split);
+}
+
+// With the seed paper's R_T = R_n a small disc crushes under its flats: few of the breaks
+// before the peak lie in the middle, and the result says its sigma_t is not a tensile
+// strength (a calibration leaves such discs out).
+TEST(Lab, BrazilianDiscCrushingUnderItsFlatsIsFlagged) {
+  const auto config = ts::lab_config(
+      kMaterial +
+          "specimen: {shape: disc, diameter: 12 mm, height: 6 mm, radius: 0.6 mm, seed: 1}\n"
+          "loading: {strain_rate: 10, max_strain: 0.1}\n"
+          "output: {snapshot: false, plot: false}\n",
+      LabTest::kBrazilian);
+  const auto r = calibrate::run_brazilian(config);
+  EXPECT_LT(r.prepeak_breaks_central_fraction, calibrate::kCentreSplitShare);
+  EXPECT_FALSE(r.centre_split);
+  EXPECT_NE(calibrate::summarize(r).find("did not split from its centre"), std::string::npos);
+}
+
+// The flattened disc's factor (Wang et al. 2004): the point-load formula without flats, and
+// below it by 4 % at the default 20 degrees, falling with the flats' width.
+TEST(Lab, FlattenedDiscFactor) {
+  EXPECT_EQ(calibrate::flat_disc_factor(0.0), 1.0);
+  EXPECT_NEAR(calibrate::flat_disc_factor(1e-4), 1.0, 1e-8);
+  const double deg = M_PI / 180.0;
+  // By hand at alpha = 10 degrees: (3.889964^2 / 15.83791) x 1.005095.
+  EXPECT_NEAR(calibrate::flat_disc_factor(20 * deg), 0.960286, 2e-6);
+  double previous = 1.0;
+  for (int a = 5; a <= 60; a += 5) {
+    const double k = calibrate::flat_disc_factor(a * deg);
+    EXPECT_LT(k, previous) << a;
+    previous = k;
+  }
 }
 
 TEST(Lab, UnstableTimeStepInAPackingIsDetected) {
@@ -191,23 +227,24 @@ TEST(Lab, UnstableTimeStepInAPackingIsDetected) {
 // radius, bond gap and slit fraction, the damping, and the calibration's dimensionless rate,
 // which gives back the calibration's own strain rates at its own specimen sizes.
 TEST(Lab, ParamsFileSuppliesTheCalibratedRock) {
-  const std::string params = std::string(ROCKDEM_SOURCE_DIR) + "/data/params/sandstone_slit.yaml";
+  const std::string params = std::string(ROCKDEM_SOURCE_DIR) + "/data/params/sandstone.yaml";
   const std::string specimen = "specimen: {shape: cylinder, diameter: 50 mm, height: 100 mm}\n";
   const auto ucs = ts::lab_config("params: " + params + "\n" + specimen, LabTest::kUcs);
   const auto file = io::ConfigNode::load_file(params);
   EXPECT_EQ(ucs.params_file, params);
   EXPECT_EQ(ucs.material.k_n, calibrate::read_material(file.section("material")).k_n);
-  EXPECT_EQ(ucs.material.rolling_friction, 1.0);
+  EXPECT_EQ(ucs.material.rolling_friction, 0.0);
   EXPECT_NEAR(ucs.specimen.radius, 0.0017857142857142859, 1e-15);
   EXPECT_EQ(ucs.specimen.bond_gap, file.section("specimen").number("bond_gap", {}));
-  EXPECT_EQ(ucs.specimen.slit_fraction, file.section("specimen").number("slit_fraction", {}));
+  EXPECT_EQ(ucs.specimen.slit_fraction, 0.0);
   EXPECT_EQ(ucs.loading.approach_factor, 4.0);
-  // Calibrated before loading.control: the file's tests ran, and rerun, at the output samples.
-  EXPECT_EQ(ucs.loading.control, calibrate::LoadingControl::kOutputSamples);
-  EXPECT_EQ(ts::lab_config("params: " + params + "\n" + specimen + "loading: {control: ramp}\n",
+  // The file's loading control, unless the config names one.
+  EXPECT_EQ(ucs.loading.control, calibrate::LoadingControl::kRamp);
+  EXPECT_EQ(ts::lab_config("params: " + params + "\n" + specimen +
+                               "loading: {control: output_samples}\n",
                            LabTest::kUcs)
                 .loading.control,
-            calibrate::LoadingControl::kRamp);
+            calibrate::LoadingControl::kOutputSamples);
   const auto rate = [&](const char* key) {
     return file.section("loading").quantity(key, io::dim::kRate, io::Range::positive());
   };

@@ -21,18 +21,20 @@ calibrate::CalibrationSetup small_setup(int discs) {
   return s;
 }
 
-const calibrate::MicroParameters kMicro{5e7, 0.3 * 5e7, 50.0, 100.0, 0.5};
-constexpr std::uint64_t kSeed = 3;
+const calibrate::MicroParameters kMicro{5e7, 0.3 * 5e7, 50.0, 200.0, 0.5};
+constexpr std::uint64_t kSeed = 1;
 
-// The discs run on their own, by the lab's Brazilian test, as a user would run them [Pa].
+// The discs run on their own, by the lab's Brazilian test, as a user would run them: the mean
+// of those that split from their centre [Pa].
 double mean_of_discs(const calibrate::CalibrationSetup& s, calibrate::ProbeKind kind) {
   double sum = 0.0;
-  for (int k = 0; k < s.discs_per_packing; ++k)
-    sum += calibrate::run_brazilian(calibrate::lab_config_for(s, kMicro,
-                                                              calibrate::disc_seed(kSeed, k),
-                                                              calibrate::LabTest::kBrazilian, kind))
-               .sigma_t;
-  return sum / s.discs_per_packing;
+  int split = 0;
+  for (int k = 0; k < s.discs_per_packing; ++k) {
+    const auto disc = calibrate::run_brazilian(calibrate::lab_config_for(
+        s, kMicro, calibrate::disc_seed(kSeed, k), calibrate::LabTest::kBrazilian, kind));
+    if (disc.centre_split) sum += disc.sigma_t, ++split;
+  }
+  return sum / split;
 }
 
 }  // namespace
@@ -90,4 +92,37 @@ TEST(Probe, VerificationAveragesTheDiscsAndWritesEachOne) {
   EXPECT_TRUE(again.from_journal());
   EXPECT_EQ(again.tests_run, 0);
   EXPECT_EQ(again.sigma_t, v.sigma_t);
+}
+
+// A disc that does not split from its centre measured no tensile strength: a probe's sigma_t
+// is the mean of the discs that did, with the others counted and journaled; with none, NaN.
+TEST(Probe, DiscsThatDoNotSplitFromTheCentreAreLeftOut) {
+  auto s = small_setup(3);
+  const calibrate::MicroParameters crushing{5e7, 0.4 * 5e7, 50.0, 50.0, 0.5};  // R_T = R_n
+  std::vector<calibrate::LabResult> discs;
+  for (int k = 0; k < s.discs_per_packing; ++k)
+    discs.push_back(calibrate::run_brazilian(
+        calibrate::lab_config_for(s, crushing, calibrate::disc_seed(kSeed, k),
+                                  calibrate::LabTest::kBrazilian, calibrate::ProbeKind::kStrength)));
+  double sum = 0.0;
+  int split = 0;
+  for (const auto& d : discs)
+    if (d.centre_split) sum += d.sigma_t, ++split;
+  const auto dir = ts::scratch("probe-off-centre");
+  calibrate::Journal journal((dir / "journal").string());
+  const auto probe =
+      calibrate::run_probe(s, crushing, kSeed, calibrate::ProbeKind::kStrength, journal);
+  ASSERT_GT(s.discs_per_packing - split, 0) << "no disc crushed: the test shows nothing";
+  EXPECT_EQ(probe.off_centre_discs, s.discs_per_packing - split);
+  const double r = s.radius;
+  if (split > 0)
+    EXPECT_NEAR(probe.response.tensile * crushing.R_n / (r * r), sum / split, 1e-9 * sum / split);
+  else
+    EXPECT_TRUE(std::isnan(probe.response.tensile));
+  // Read back from the journal, the count comes with it.
+  calibrate::Journal again((dir / "journal").string());
+  const auto read =
+      calibrate::run_probe(s, crushing, kSeed, calibrate::ProbeKind::kStrength, again);
+  EXPECT_TRUE(read.from_journal);
+  EXPECT_EQ(read.off_centre_discs, probe.off_centre_discs);
 }

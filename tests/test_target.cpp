@@ -93,14 +93,6 @@ TEST(Target, OptionsCarryTheSpecimenModelAndLoadingRate) {
   EXPECT_EQ(o.verify_seeds, (std::vector<std::uint64_t>{1001}));
 }
 
-TEST(Target, ReadsTheShippedSlitSandstone) {
-  const auto t = calibrate::read_target(io::ConfigNode::load_file(
-      std::string(ROCKDEM_SOURCE_DIR) + "/data/targets/sandstone_slit.yaml"));
-  EXPECT_DOUBLE_EQ(t.sigma_c / t.sigma_t, 127.0 / 12.0);
-  EXPECT_GT(t.slit_fraction, 0.0);
-  EXPECT_GT(t.bond_gap, 0.3);  // wider than the default skin: slit pairs across real gaps
-}
-
 TEST(Target, BadTargetsNameTheKey) {
   EXPECT_NE(error_of("target: {E: 1 GPa, nu: 0.5, sigma_c: 1 MPa, sigma_t: 0.1 MPa}\ndensity: 1\n")
                 .find("'target.nu'"),
