@@ -44,13 +44,12 @@ test: build
 	cd $(BUILD) && $(TEST_ENV) ctest --output-on-failure -j $(JOBS)
 
 # Left out of the sanitized pass only: long runs of code that shorter tests already take
-# through the sanitizers: the shipped-params verification of the granites (the pattern's
-# `granite` matches both the plain and the slit one) and of the slit sandstone, while the plain
-# sandstone's stays; the full-size round-trip and screening calibrations, while Resume and
+# through the sanitizers: the shipped-params verification of the granite, while the sandstone's
+# stays; the full-size round-trip and screening calibrations, while Resume and
 # Unreachable run whole calibrations; the thread-count check, while BalancedRuns runs both
 # thread counts. Sanitized, they were a third of CI's time. They still run in `make test`.
 # SAN_SKIP= runs everything.
-SAN_SKIP ?= ShippedParams.ReproducesItsVerification/(granite|sandstone_slit)|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount
+SAN_SKIP ?= ShippedParams.ReproducesItsVerification/granite|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount
 
 # The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # (a separate build folder); any report fails the test that triggered it.

@@ -2,10 +2,10 @@
 rock: granite-representative
 status: unreachable
 material:
-  k_n: 277367080.10934561 N/m
-  k_T: 37528508.557270184 N/m
-  R_n: 352.62974318452206 N
-  R_T: 2821.0379454761755 N
+  k_n: 277652891.20058495 N/m
+  k_T: 37567179.057355985 N/m
+  R_n: 366.03300419784438 N
+  R_T: 2928.2640335827541 N
   friction: 0.5
   density: 2650 kg/m^3  # usable as the material: of a ucs, brazilian or cut config
 specimen:
@@ -19,52 +19,52 @@ specimen:
 damping: {local: 0.69999999999999996, viscous: 0}
 loading:
   dimensionless_rate: 0.0080000000000000002  # strain rate x H x sqrt(density r / k_n) x k_n r / R_n
-  ucs_strain_rate: 0.43605430056798972 1/s
-  brazilian_strain_rate: 0.87210860113597943 1/s
+  ucs_strain_rate: 0.4523954587955924 1/s
+  brazilian_strain_rate: 0.9047909175911848 1/s
   approach_factor: 4
   control: ramp  # when the platen speed is set: docs/laboratory.md, "Loading control"
   elastic_rate: 0.0040000000000000001  # dimensionless rate of the elastic-only probes
-  elastic_packing_strain: 0.00055725391473629492  # platen strain of the elastic packings' tests, 0.4 x the fit's sigma_c/E
+  elastic_packing_strain: 0.00056745502394847799  # platen strain of the elastic packings' tests, 0.4 x the fit's sigma_c/E
 time_step: {safety: 0.90000000000000002, estimate: spectral}
 dimensionless:
-  k_T/k_n: 0.1353026773850575
+  k_T/k_n: 0.13530267556341166
   R_T/R_n: 7.9999999999999982
-  R_n/(k_n r): 0.00071195419480020222  # breaking stretch of the result
-  E r/k_n: 0.32190451098419992
-  sigma_c r^2/R_n: 0.62198814438553485
-  sigma_t r^2/R_n: 0.10904681547329215  # means over the fitting packings
+  R_n/(k_n r): 0.00073825444951952657  # breaking stretch of the result
+  E r/k_n: 0.32157314803976439
+  sigma_c r^2/R_n: 0.61360855739763298
+  sigma_t r^2/R_n: 0.10510262836505004  # means over the fitting packings
 target: {E: 50000 MPa, nu: 0.25, sigma_c: 150 MPa, sigma_t: 10 MPa}
 tolerance: {E: 0.02, nu: 0.01, sigma_c: 0.029999999999999999, sigma_t: 0.029999999999999999}  # relative, nu absolute
 strength_ratio_fixed: 8  # R_T/R_n held by the target file, not searched
 achieved:
-  E: {mean: 49897.685862844606 MPa, std: 1266.401870132662 MPa, n: 16, values: [51623.254845366959, 50547.912583762722, 49977.891339618975, 52211.070323305779, 48418.905282959066, 50471.237378659527, 47382.31077594313, 49501.139425700087, 49875.691630769936, 49672.332639452099, 48568.203777793482, 49041.605711039592, 51350.571107528442, 49364.279652644334, 49405.82140653253, 50950.745924437018]}
-  nu: {mean: 0.24939592922931406, std: 0.0041831074134927107, n: 16, values: [0.2555275324474866, 0.2526398205341997, 0.24532574539854354, 0.24690675370584222, 0.24558910407760257, 0.2490044671780916, 0.25687173670175245, 0.24630168255053558, 0.25448181318994245, 0.24568910803364497, 0.24280221660806045, 0.24958848991983187, 0.24679246094632909, 0.2485913837158821, 0.25035139150698155, 0.25387116115429798]}
-  sigma_c: {mean: 67.520449760350829 MPa, std: 2.3822095990124197 MPa, n: 3, values: [70.249732362915566, 66.45276793463708, 65.858848983499826]}
-  sigma_t: {mean: 13.071615410124824 MPa, std: 0.37628453381384375 MPa, n: 3, values: [12.742702456613317, 12.990201489828076, 13.481942283933078]}
-  elastic_packings: {seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015, 1016], E_factor: 0.99928621748471136, nu_offset: -0.00031829358118190543, full_E: [51533.329701590483, 50036.430035832156, 50579.299031326038], full_nu: [0.25312183385233628, 0.25351604424219831, 0.2468552202856952]}  # E and nu above: elastic-only tests on these packings, carried from the full tests on the first ones (full_E in MPa, full_nu; x E_factor, + nu_offset; docs/calibration.md, "Elastic packings")
-errors: {E: -0.0020462827431079189, nu: -0.00060407077068594384, sigma_c: -0.54986366826432787, sigma_t: 0.30716154101248239}  # verified means against targets; relative, nu absolute
+  E: {mean: 49787.294649544288 MPa, std: 1272.437780188646 MPa, n: 16, values: [51490.630277829885, 50443.644065581873, 49864.910735092817, 52145.690667451127, 48312.41032611188, 50347.310964187403, 47275.677841589444, 49366.382194885817, 49765.168186328534, 49563.578776118375, 48438.568106519378, 48931.104937428565, 51265.921018864756, 49259.178560259839, 49291.33984694301, 50835.197887515889]}
+  nu: {mean: 0.24954390525780046, std: 0.0041556471722570812, n: 16, values: [0.25544120806148241, 0.25272261361662973, 0.24550759433657224, 0.24722046761733291, 0.24571890245714498, 0.24913883081860355, 0.25699828952339709, 0.24637304349440847, 0.25461443506170173, 0.24584108480530098, 0.24297469377184491, 0.24969954510895934, 0.2470796322958547, 0.24869169602490851, 0.25046752953030554, 0.25421291760036063]}
+  sigma_c: {mean: 70.443754051353451 MPa, std: 1.4032002610707306 MPa, n: 3, values: [72.063654672707429, 69.664010616909337, 69.603596864443617]}
+  sigma_t: {mean: 13.23571846951902 MPa, std: 0.29407033581152475 MPa, n: 3, values: [12.896741303656599, 13.422476191751704, 13.387937913148756]}
+  elastic_packings: {seeds: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015, 1016], E_factor: 0.99602204928523341, nu_offset: -0.00019938357200266488, full_E: [51709.679124659509, 49846.77044280171, 50242.735511043349], full_nu: [0.25301005718179148, 0.25356497955230511, 0.2470963792805877]}  # E and nu above: elastic-only tests on these packings, carried from the full tests on the first ones (full_E in MPa, full_nu; x E_factor, + nu_offset; docs/calibration.md, "Elastic packings")
+errors: {E: -0.0042541070091142164, nu: -0.00045609474219954205, sigma_c: -0.53037497299097702, sigma_t: 0.323571846951902}  # verified means against targets; relative, nu absolute
 noise:
-  E: {scatter: 0.025034412870261955, std_error: 0.0088510015517930061, z: -0.23119222509834381, packings_needed: 13}
-  nu: {scatter: 0.0067618727477379448, std_error: 0.0023906830367230072, z: -0.25267706400509066, packings_needed: 4}
-  sigma_c: {scatter: 0.019821120622948295, std_error: 0.016183877218793323, z: -33.976015810711019, packings_needed: 4}
-  sigma_t: {scatter: 0.054222341860729481, std_error: 0.044272356739179938, z: 6.9379984178852636, packings_needed: 27}  # scatter per packing and the error's standard error, relative (nu absolute); z = error/std_error; packings_needed: fitting and verification packings each for two standard errors within the tolerance (docs/calibration.md, "Verification noise")
+  E: {scatter: 0.025095196310325096, std_error: 0.0088724917431192516, z: -0.47947150950163908, packings_needed: 13}
+  nu: {scatter: 0.0065898728846976859, std_error: 0.0023298719019635449, z: -0.19575957880566708, packings_needed: 4}
+  sigma_c: {scatter: 0.014891868781954764, std_error: 0.012159159944090404, z: -43.6193762915957, packings_needed: 2}
+  sigma_t: {scatter: 0.038341287009002724, std_error: 0.031305529751219363, z: 10.335932645870615, packings_needed: 14}  # scatter per packing and the error's standard error, relative (nu absolute); z = error/std_error; packings_needed: fitting and verification packings each for two standard errors within the tolerance (docs/calibration.md, "Verification noise")
 fitting:
   seeds: [1, 2, 3]
   achieved:
-    E: {mean: 50000.000000000015 MPa, std: 1236.8651673154125 MPa, n: 16, values: [51492.870793788323, 51143.740747952812, 48215.660096067964, 50497.129314188503, 49817.275790837455, 50043.443623851403, 50688.728343787989, 49515.373423041507, 50948.318934511961, 51794.110812962957, 50916.732430128381, 48236.737751611472, 47424.848731172751, 49285.52788681419, 50102.699478152543, 49876.801841129964]}
-    nu: {mean: 0.2521889203318225, std: 0.0085992708109690636, n: 16, values: [0.25302541576966664, 0.25108411873916692, 0.24638406993962064, 0.24886522228814331, 0.24348034040109343, 0.25546763127250594, 0.25188415152551846, 0.24439693105914823, 0.2602194695779434, 0.25399748310667081, 0.25295698211511752, 0.25300344422885412, 0.24671461884956997, 0.24587075752234097, 0.27972533127557297, 0.24794675763822704]}
-    sigma_c: {mean: 68.782364552358004 MPa, std: 3.464756044817451 MPa, n: 3, values: [68.087351586172076, 72.541945504556836, 65.717796566345086]}
-    sigma_t: {mean: 12.058908007913033 MPa, std: 0.66814850219458077 MPa, n: 3, values: [12.306606360789099, 12.567835700103844, 11.302281962846155]}
-    elastic_packings: {seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16], E_factor: 1.0012193997076009, nu_offset: 0.0008102513864402805, full_E: [51636.623708217456, 51078.106875855803, 48137.541053735884], full_nu: [0.25325954125923733, 0.25163252597929758, 0.24560153720991942]}  # E and nu above: elastic-only tests on these packings, carried from the full tests on the first ones (full_E in MPa, full_nu; x E_factor, + nu_offset; docs/calibration.md, "Elastic packings")
+    E: {mean: 50000.000000000007 MPa, std: 1236.8292060011206 MPa, n: 16, values: [51490.641025035911, 51118.732295642279, 48213.216703179976, 50513.5691157123, 49816.377516558081, 50041.27239390344, 50679.187766269817, 49521.398965250453, 50933.764361429035, 51786.500951873117, 50925.176586201422, 48232.781510753455, 47416.647446003699, 49276.690178470715, 50175.955301834307, 49858.087881882151]}
+    nu: {mean: 0.25197287557817993, std: 0.0083416692485772485, n: 16, values: [0.25294002088435302, 0.25096788366818618, 0.24626262634552612, 0.2486709728653213, 0.24332154264856165, 0.25535009780875823, 0.25177429713906019, 0.24430493105199627, 0.25987828658419032, 0.25369200588225732, 0.25292224781557698, 0.25289269911753243, 0.2466079061846253, 0.24576350693381158, 0.27844908242000482, 0.24776790190111822]}
+    sigma_c: {mean: 70.434868477582654 MPa, std: 2.8302964578263139 MPa, n: 3, values: [69.964102553108262, 73.4710303711976, 67.869472508442087]}
+    sigma_t: {mean: 12.064515261874512 MPa, std: 0.45555844355805913 MPa, n: 3, values: [12.039145245109003, 12.5322285849631, 11.622171955551437]}
+    elastic_packings: {seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16], E_factor: 1.0001218954360833, nu_offset: 0.0007009893460018235, full_E: [51340.513100183431, 51132.397344700315, 48349.679578974421], full_nu: [0.25333072442007609, 0.25133811092821023, 0.24550169554977899]}  # E and nu above: elastic-only tests on these packings, carried from the full tests on the first ones (full_E in MPa, full_nu; x E_factor, + nu_offset; docs/calibration.md, "Elastic packings")
 verification:
   seeds: [1001, 1002, 1003]
 unreachable:
   unmet:
-    - "sigma_c: 68.78 MPa achievable against 150 MPa (-54.1 %, tolerance 3.0 %)"
+    - "sigma_c: 70.43 MPa achievable against 150 MPa (-53.0 %, tolerance 3.0 %)"
     - "sigma_t: 12.06 MPa achievable against 10 MPa (+20.6 %, tolerance 3.0 %)"
-    - "sigma_c/sigma_t: at most 5.67 with this contact model (at R_T/R_n = 8.00, from the fitted curves) against 15.00"
+    - "sigma_c/sigma_t: at most 5.86 with this contact model (at R_T/R_n = 8.00, from the fitted curves) against 15.00"
   closest_point: "the material above: the weighted least-squares compromise"
-  model_option: "bonded spheres fail in local tension under compression, which caps sigma_c/sigma_t near 4-5 when every pair within the bonding gap is bonded; slit interfaces reach 10-14 (docs/calibration.md, \"Slit interfaces\"): in TARGET.yaml set bond_gap: 0.8, slit_fraction: 0.7, friction: 1 and rolling_friction: 1, as data/targets/sandstone_slit.yaml does (for the laboratory targets only: that rock cuts at 9-14x the plain model's force, set by the rolling resistance, docs/cutting.md, \"Stop 37\", and is far stronger confined than a typical sandstone, Hoek-Brown m about 44 against 17; a triaxial: target in TARGET.yaml checks that, docs/calibration.md, \"Triaxial target\")"
+  model_option: "this target's sigma_c/sigma_t of 15.00 lies beyond the 5.86 that the bonded-sphere model reaches at this target's E and nu (at R_T/R_n = 8.00, from the fitted curves): the parameters above are the closest point, the least squares of the relative errors"
 cost:
   elastic_probes: 47  # small-strain UCS, unbreakable bonds
   strength_probes: 9  # UCS + Brazilian to just past the peak
@@ -73,13 +73,13 @@ cost:
   laboratory_tests: 71  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 71  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 477.75462921099995  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 279.42136914899999  # this invocation
+  dem_seconds: 336.71130525799992  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 204.29091946  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 32d60ef-dirty
-  date: 2026-12-25T10:13:11Z
+  commit: 2497382-dirty
+  date: 2026-12-25T10:24:29Z
   target_file: data/targets/granite.yaml
   command: build/rockdem calibrate data/targets/granite.yaml -o data/params/granite.yaml --threads 2
   inputs:

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.864595416e+10  # Pa, gauge strain
-nu: 0.2270351757
-sigma_c: 76913004.46  # Pa
-E_platen: 1.762760925e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 18}
-peak_force: 151018.3311  # N
-peak_strain: 0.005452369891
+E: 1.865609064e+10  # Pa, gauge strain
+nu: 0.2271347359
+sigma_c: 81467889.15  # Pa
+E_platen: 1.763828603e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 19}
+peak_force: 159961.8263  # N
+peak_strain: 0.006242720115
 particles: 4828
 bonds: 17230
 coordination_number: 7.137531069
-broken_bonds: {tensile: 4062, shear: 0}
-steps: 19393
-dt: 3.212647763e-07  # s
-dt_critical: 3.569608626e-07  # s
-wall_seconds: 5.442412224
-setup_seconds: 1.67866588
-particle_steps_per_second: 17203658.99
-neighbour_rebuilds: 29
+broken_bonds: {tensile: 3684, shear: 0}
+steps: 18529
+dt: 3.20644374e-07  # s
+dt_critical: 3.562715266e-07  # s
+wall_seconds: 10.59687381
+setup_seconds: 0.017396526
+particle_steps_per_second: 8441924.82
+neighbour_rebuilds: 26
 stop_reason: post_peak
-energy: {boundary_work: 63.18270465, initial: 0, kinetic: 0.08461822457, bonds: 30.21548229, contacts: 1.8578391, damping: 24.20609939, friction: 0.7253806388, broken_bonds: 6.130851715, balance_error: 0.0005945725904}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 65.65190909, initial: 0, kinetic: 0.1512144752, bonds: 30.69798794, contacts: 1.97543398, damping: 26.20991405, friction: 0.693783498, broken_bonds: 5.96059238, balance_error: 0.00056384094}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,20 +32,20 @@ specimen:
   porosity: 0.389613447
   mean_overlap: 0.001152372156
   max_overlap: 0.007282509054
-  residual_stress: 15902015.3  # Pa, if the overlaps were unbonded; bonds are stress-free as made
-  generation_seconds: 1.671577714
-  from_cache: false
+  residual_stress: 15910969.5  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  generation_seconds: 0
+  from_cache: true
   bulk_coordination: 7.880685174  # neighbours per sphere within 0.1 x their mean radius, over the 1693 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.7965104285  # 1/s
+strain_rate: 0.8307690931  # 1/s
 files:
   curve_csv: seed1003_ucs_curve.csv
   curve_png: seed1003_ucs_curve.png
   breaks_csv: seed1003_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: f5bc20a
-  date: 2026-12-24T14:36:03Z
+  commit: 2497382-dirty
+  date: 2026-12-25T10:20:38Z
   command: ""
   inputs:
     {}
