@@ -577,7 +577,7 @@ void Driver::describe_unreachable(const DimensionlessMacro& d, double k_n, doubl
     o_.suggestion = "nu outside the range of k_T/k_n in [" +
                     format("%.3g, %.3g]", opt_.stiffness_ratio_min, opt_.stiffness_ratio_max) +
                     "; a wider packing radius ratio or a different friction changes that range";
-  else
+  else if (target_ratio > best_ratio)
     o_.suggestion = format(
         "this target's sigma_c/sigma_t of %.2f lies beyond the %.2f that the bonded-sphere "
         "model reaches at this target's E and nu (at R_T/R_n = %.2f, from the fitted curves): "

@@ -131,11 +131,11 @@ struct SpringLattice {
   std::vector<unsigned char> fixed;
 };
 
-SpringLattice spring_lattice(int n) {
-  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+// Calls spring(s, x, axis) for each axis neighbour pair of an n^3 simple-cubic lattice of
+// spheres of radius kRadius, s holding the pair, its normal and its levers.
+template <class Spring>
+void for_each_lattice_pair(int n, Spring spring) {
   auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
-  SpringLattice l;
-  std::uint64_t state = 11;
   for (int x = 0; x < n; ++x)
     for (int y = 0; y < n; ++y)
       for (int z = 0; z < n; ++z)
@@ -148,16 +148,26 @@ SpringLattice spring_lattice(int n) {
           s.j = index(int(next.x()), int(next.y()), int(next.z()));
           s.normal = Vec3::Unit(axis);
           s.arm_i = s.arm_j = kRadius;
-          s.k_n = kStiffness * (1.0 + unit_interval(splitmix64(state)));
-          state += 0x9e3779b97f4a7c15ULL;
-          s.k_T = 0.4 * s.k_n;
-          s.k_roll = axis == 2 ? 0.1 * s.k_T * kRadius * kRadius : 0.0;
-          l.springs.push_back(s);
-          if (x > 0) continue;
-          s.j = -1;
-          s.normal = -Vec3::UnitX();
-          l.springs.push_back(s);
+          spring(s, x, axis);
         }
+}
+
+SpringLattice spring_lattice(int n) {
+  const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
+  auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
+  SpringLattice l;
+  std::uint64_t state = 11;
+  for_each_lattice_pair(n, [&](LinearInteraction s, int x, int axis) {
+    s.k_n = kStiffness * (1.0 + unit_interval(splitmix64(state)));
+    state += 0x9e3779b97f4a7c15ULL;
+    s.k_T = 0.4 * s.k_n;
+    s.k_roll = axis == 2 ? 0.1 * s.k_T * kRadius * kRadius : 0.0;
+    l.springs.push_back(s);
+    if (x > 0) return;
+    s.j = -1;
+    s.normal = -Vec3::UnitX();
+    l.springs.push_back(s);
+  });
   l.mass.assign(n * n * n, m);
   l.inertia.assign(n * n * n, J);
   l.fixed.assign(n * n * n, 0);
@@ -409,22 +419,11 @@ SpringLattice lattice_against_a_stiff_tool(int n) {
   const double m = sphere_mass(), J = 0.4 * m * kRadius * kRadius;
   auto index = [n](int x, int y, int z) { return (x * n + y) * n + z; };
   SpringLattice l;
-  for (int x = 0; x < n; ++x)
-    for (int y = 0; y < n; ++y)
-      for (int z = 0; z < n; ++z)
-        for (int axis = 0; axis < 3; ++axis) {
-          Vec3 next(x, y, z);
-          next[axis] += 1;
-          if (next[axis] >= n) continue;
-          LinearInteraction s;
-          s.i = index(x, y, z);
-          s.j = index(int(next.x()), int(next.y()), int(next.z()));
-          s.normal = Vec3::Unit(axis);
-          s.arm_i = s.arm_j = kRadius;
-          s.k_n = kStiffness;
-          s.k_T = 0.3 * kStiffness;
-          l.springs.push_back(s);
-        }
+  for_each_lattice_pair(n, [&](LinearInteraction s, int, int) {
+    s.k_n = kStiffness;
+    s.k_T = 0.3 * kStiffness;
+    l.springs.push_back(s);
+  });
   LinearInteraction tool;
   tool.i = index(n / 2, n / 2, n / 2);
   tool.normal = Vec3(1, 2, 2) / 3.0;

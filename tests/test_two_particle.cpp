@@ -231,18 +231,28 @@ TEST(TwoParticle, BrokenOverlappingBondKeepsItsNormalForce) {
   EXPECT_LT(after, 0.5 * kKn * (overlap + squeeze));  // not the k_n (r_i + r_j - d) of a jump
 }
 
+namespace {
+
+// A held bonded pair, touching, whose bond has the Mohr-Coulomb envelope of friction mu_b.
+Simulation mohr_coulomb_pair(double mu_b) {
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  SimulationOptions o = options();
+  o.bond.shear_friction = mu_b;
+  Simulation s(std::move(p), o);
+  s.add_bond(0, 1);
+  return s;
+}
+
+}  // namespace
+
 // The opt-in Mohr-Coulomb bond: under a compressive normal force F_c the shear strength is
 // R_T + mu_b F_c.
 TEST(TwoParticle, MohrCoulombBondShearStrengthGrowsWithCompression) {
   for (double mu_b : {0.0, 0.8}) {
-    Particles p;
-    p.add(Vec3::Zero(), kRadius, kDensity);
-    p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
-    p.fixed = {1, 1};
-    SimulationOptions o = options();
-    o.bond.shear_friction = mu_b;
-    Simulation s(std::move(p), o);
-    s.add_bond(0, 1);
+    Simulation s = mohr_coulomb_pair(mu_b);
     const double squeeze = 2e-5;  // F_c = k_n squeeze = 20 N
     s.particles().position[1].x() -= squeeze;
     const auto [tangential, normal] = orbit_until_break(s);
@@ -298,14 +308,7 @@ TEST(TwoParticle, ShearFailureUnderCompressionSlidesOnAtTheCoulombLimit) {
 // R_T - mu_b F_n with F_n > 0 in tension.
 TEST(TwoParticle, MohrCoulombBondShearStrengthFallsInTension) {
   const double mu_b = 0.5, stretch = 3e-5;  // F_n = 30 N of tension, R_n = 50 N
-  Particles p;
-  p.add(Vec3::Zero(), kRadius, kDensity);
-  p.add(Vec3(2 * kRadius, 0, 0), kRadius, kDensity);
-  p.fixed = {1, 1};
-  SimulationOptions o = options();
-  o.bond.shear_friction = mu_b;
-  Simulation s(std::move(p), o);
-  s.add_bond(0, 1);
+  Simulation s = mohr_coulomb_pair(mu_b);
   s.particles().position[1].x() += stretch;
   const auto [tangential, normal] = orbit_until_break(s);
   ASSERT_EQ(s.breaks().size(), 1u);
@@ -327,6 +330,17 @@ double push_at(Simulation& s, double x) {
   return -s.particles().force[0].x();
 }
 
+// Two held spheres on the x axis with their surfaces `gap` apart, bonded there.
+Simulation pair_bonded_across(double gap) {
+  Particles p;
+  p.add(Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(2 * kRadius + gap, 0, 0), kRadius, kDensity);
+  p.fixed = {1, 1};
+  Simulation s(std::move(p), options());
+  s.add_bond(0, 1);
+  return s;
+}
+
 }  // namespace
 
 // A pair installed across a gap and left unbonded (a slit pair, or a bond broken at rest)
@@ -335,12 +349,7 @@ double push_at(Simulation& s, double x) {
 // interaction and makes contacts anew on touch.
 TEST(TwoParticle, SeparatedUnbondedPairTouchesAgainOnlyAtTheSurfaces) {
   const double gap = 0.4 * kRadius, rest = 2 * kRadius + gap;
-  Particles p;
-  p.add(Vec3::Zero(), kRadius, kDensity);
-  p.add(Vec3(rest, 0, 0), kRadius, kDensity);
-  p.fixed = {1, 1};
-  Simulation s(std::move(p), options());
-  s.add_bond(0, 1);
+  Simulation s = pair_bonded_across(gap);
   ASSERT_EQ(s.release_bonds([](int, int) { return true; }), 1);
   const double squeeze = 1e-5;
   EXPECT_NEAR(push_at(s, rest - squeeze), kKn * squeeze, 1e-6 * kKn * squeeze);  // installed
@@ -358,12 +367,7 @@ TEST(TwoParticle, SeparatedUnbondedPairTouchesAgainOnlyAtTheSurfaces) {
 // only at the surfaces.
 TEST(TwoParticle, BondBrokenInTensionAcrossAGapTouchesAgainOnlyAtTheSurfaces) {
   const double gap = 0.4 * kRadius, rest = 2 * kRadius + gap;
-  Particles p;
-  p.add(Vec3::Zero(), kRadius, kDensity);
-  p.add(Vec3(rest, 0, 0), kRadius, kDensity);
-  p.fixed = {1, 1};
-  Simulation s(std::move(p), options());
-  s.add_bond(0, 1);
+  Simulation s = pair_bonded_across(gap);
   const double beyond = 1.5 * kRn / kKn;
   push_at(s, rest + beyond);
   ASSERT_EQ(s.breaks().size(), 1u);

@@ -73,15 +73,15 @@ cost:
   laboratory_tests: 71  # UCS and Brazilian tests used, journaled ones included
   simulated_now: 71  # of those, simulated by this invocation
   read_from_journal: 0
-  dem_seconds: 336.71130525799992  # DEM wall time of all those tests, summed; a test run alone uses every thread
-  wall_seconds: 204.29091946  # this invocation
+  dem_seconds: 477.61011629699999  # DEM wall time of all those tests, summed; a test run alone uses every thread
+  wall_seconds: 313.72736385399998  # this invocation
   threads: 2
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:29Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:52:06Z
   target_file: data/targets/granite.yaml
   command: build/rockdem calibrate data/targets/granite.yaml -o data/params/granite.yaml --threads 2
   inputs:
-    data/targets/granite.yaml: de41107131b17ac5
-  input_hash: ece7af30416eca3d  # FNV-1a 64 of the input files and the command line
+    data/targets/granite.yaml: 40b4d511cdb92a2c
+  input_hash: ea6841410e728340  # FNV-1a 64 of the input files and the command line

@@ -6,11 +6,12 @@
 # detection factor is reset to 1, so new contacts form only on touch; kn = 2 E R1 R2/(R1 + R2),
 # ks = KS_KN kn, bond strengths T and C times pi min(R1, R2)^2, friction angle PHI_DEG for the
 # bonds' envelope and for contacts alike. Local damping DAMPING, dt = 0.7 PWaveTimeStep.
-# UCS: the cylinder (axis z) between UniaxialStrainer's end layers; E and nu fitted between 10 %
-# and 50 % of the peak on the strains of the central half (axial from the z displacements,
-# lateral from the radial ones). Brazilian: the disc (axis z, flats at +-y) between two walls
-# closing along y at STRAIN_RATE x D; sigma_t = k 2 F/(pi D t) with the flats' factor k of
-# Wang et al. (2004), as rockdem reports it. Writes OUT.yaml.
+# Both tests load between two frictionless rigid platens closing at STRAIN_RATE x the loaded
+# length, as rockdem's do. UCS: the cylinder (axis z); sigma = F / (pi R^2), R the packing's
+# radius; E and nu fitted between 10 % and 50 % of the peak on the strains of the central half
+# (axial from the z displacements, lateral from the radial ones). Brazilian: the disc (axis z,
+# flats at +-y) closed along y; sigma_t = k 2 F/(pi D t) with the flats' factor k of Wang et al.
+# (2004), as rockdem reports it. Writes OUT.yaml.
 import math
 import sys
 import time
@@ -42,14 +43,33 @@ loop = InteractionLoop(
     [Law2_ScGeom_JCFpmPhys_JointedCohesiveFrictionalPM(), Law2_ScGeom_FrictPhys_CundallStrack()])
 
 samples = []
+# Frictionless rigid platens, as rockdem's (loading.platen_friction 0): a FrictMat of no
+# friction, so that the wall contacts are Cundall-Strack springs of kn = E r without cohesion.
+platen = O.materials.append(FrictMat(young=E, poisson=ks_kn, frictionAngle=0.0, density=density))
+
+
+def platens(axis, low, high, speed):
+    walls = [utils.wall(low, axis=axis, sense=1, material=platen),
+             utils.wall(high, axis=axis, sense=-1, material=platen)]
+    O.bodies.append(walls)
+    for w, sign in zip(walls, (1, -1)):
+        v = [0, 0, 0]
+        v[axis] = sign * speed
+        w.state.vel = v
+        w.state.blockedDOFs = 'xyzXYZ'
+    return walls
+
+
+def platen_force(walls, axis):
+    return 0.5 * (abs(O.forces.f(walls[0].id)[axis]) + abs(O.forces.f(walls[1].id)[axis]))
+
+
 if test == 'ucs':
-    ends = utils.uniaxialTestFeatures(axis=2)
-    strainer = UniaxialStrainer(strainRate=-rate, axis=2, asymmetry=0, posIds=ends['posIds'],
-                                negIds=ends['negIds'], crossSectionArea=ends['area'],
-                                blockDisplacements=False, blockRotations=False, setSpeeds=True)
-    O.engines = [ForceResetter(), collider, loop, strainer, NewtonIntegrator(damping=damping)]
     height = zmax - zmin
     centre = 0.5 * (zmin + zmax)
+    walls = platens(2, zmin, zmax, 0.5 * rate * height)
+    area = math.pi * rmax * rmax
+    O.engines = [ForceResetter(), collider, loop, NewtonIntegrator(damping=damping)]
     gauge = [i for i, p in zip(ids, xs) if abs(p[2] - centre) < 0.25 * height]
     start = {i: O.bodies[i].state.pos for i in gauge}
 
@@ -68,27 +88,19 @@ if test == 'ucs':
         return sz / szz, sr / srr
 
     def stress():
-        return -strainer.avgStress  # compression positive
+        return platen_force(walls, 2) / area
 else:
-    # two walls closing along y; the disc's thickness along z
+    # two platens closing along y; the disc's thickness along z
     thickness = zmax - zmin
     diameter = 2.0 * rmax
-    bottom = utils.wall(ymin, axis=1, sense=1, material=mat)
-    top = utils.wall(ymax, axis=1, sense=-1, material=mat)
-    O.bodies.append([bottom, top])
-    speed = 0.5 * rate * diameter
-    bottom.state.vel = (0, speed, 0)
-    top.state.vel = (0, -speed, 0)
-    for w in (bottom, top):
-        w.state.blockedDOFs = 'xyzXYZ'
+    walls = platens(1, ymin, ymax, 0.5 * rate * diameter)
     O.engines = [ForceResetter(), collider, loop, NewtonIntegrator(damping=damping)]
     alpha = 0.5 * math.radians(20.0)
     ca, sinc = math.cos(alpha), math.sin(alpha) / alpha
     k_flat = (2 * ca ** 3 + ca + sinc) ** 2 / (8 * (ca + sinc)) / sinc
 
     def stress():
-        force = 0.5 * (abs(O.forces.f(bottom.id)[1]) + abs(O.forces.f(top.id)[1]))
-        return k_flat * 2.0 * force / (math.pi * diameter * thickness)
+        return k_flat * 2.0 * platen_force(walls, 1) / (math.pi * diameter * thickness)
 
 O.dt = 0.7 * utils.PWaveTimeStep()
 O.step()  # makes the bonds; from now on new contacts form only on touch (Yade's idiom)
@@ -109,6 +121,10 @@ while True:
     else:
         samples.append((0.0, 0.0, s))
     peak = max(peak, s)
+    if steps % 2000 == 0:
+        print('jcfpm_lab: step %d stress %.4g Pa peak %.4g Pa' % (steps, s, peak), flush=True)
+    if steps >= 5000 and peak <= 0.0:
+        sys.exit('jcfpm_lab: no compressive load after 5,000 steps: the loading runs the wrong way')
     if peak > 0 and s < 0.7 * peak and steps > 2000:
         break
     if steps > 2000000:

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 562, shear: 0}
 steps: 16336
 dt: 2.061090518e-07  # s
 dt_critical: 2.290100576e-07  # s
-wall_seconds: 2.022658893
-setup_seconds: 0.002846425
-particle_steps_per_second: 9724103.292
+wall_seconds: 2.557729086
+setup_seconds: 0.003040231
+particle_steps_per_second: 7689846.477
 neighbour_rebuilds: 3
 stop_reason: post_peak
 energy: {boundary_work: 2.78350411, initial: 1.109689977e-28, kinetic: 0.003035281109, bonds: 1.107945226, contacts: 0.2118431842, damping: 1.124742283, friction: 0.01809285889, broken_bonds: 0.3199397801, balance_error: 0.000752470038}  # J; balance_error: (sum - work) / work
@@ -45,8 +45,8 @@ files:
   breaks_png: seed1001_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:03Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:51:01Z
   command: ""
   inputs:
     {}

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 4745, shear: 0}
 steps: 25381
 dt: 1.977503986e-07  # s
 dt_critical: 2.197226652e-07  # s
-wall_seconds: 12.50961781
-setup_seconds: 0.011518057
-particle_steps_per_second: 9795620.447
+wall_seconds: 19.95318555
+setup_seconds: 0.018038318
+particle_steps_per_second: 6141348.592
 neighbour_rebuilds: 12
 stop_reason: post_peak
 energy: {boundary_work: 24.85820289, initial: 0, kinetic: 0.01616140475, bonds: 11.39638044, contacts: 0.6612250257, damping: 9.713608073, friction: 0.5132904301, broken_bonds: 2.56844524, balance_error: 0.00043879785}  # J; balance_error: (sum - work) / work
@@ -44,8 +44,8 @@ files:
   breaks_csv: seed1001_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:01Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:50:59Z
   command: ""
   inputs:
     {}

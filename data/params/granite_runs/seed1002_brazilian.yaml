@@ -14,9 +14,9 @@ broken_bonds: {tensile: 536, shear: 0}
 steps: 15391
 dt: 2.03471523e-07  # s
 dt_critical: 2.260794699e-07  # s
-wall_seconds: 1.965900137
-setup_seconds: 0.003196304
-particle_steps_per_second: 9426096.296
+wall_seconds: 2.840906553
+setup_seconds: 0.007557359
+particle_steps_per_second: 6522834.755
 neighbour_rebuilds: 1
 stop_reason: post_peak
 energy: {boundary_work: 2.407206457, initial: 0, kinetic: 0.001259580811, bonds: 1.028297174, contacts: 0.177032545, damping: 0.9222856218, friction: 0.008686492337, broken_bonds: 0.2715457373, balance_error: 0.000789584754}  # J; balance_error: (sum - work) / work
@@ -45,8 +45,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:02Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:51:00Z
   command: ""
   inputs:
     {}

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 4259, shear: 0}
 steps: 22843
 dt: 1.976497369e-07  # s
 dt_critical: 2.196108187e-07  # s
-wall_seconds: 11.30083998
-setup_seconds: 0.010206731
-particle_steps_per_second: 9759097.924
+wall_seconds: 17.92135622
+setup_seconds: 0.021516635
+particle_steps_per_second: 6153887.165
 neighbour_rebuilds: 15
 stop_reason: post_peak
 energy: {boundary_work: 22.33195958, initial: 0, kinetic: 0.02979701318, bonds: 9.635654839, contacts: 0.5345976596, damping: 9.465193857, friction: 0.4094915142, broken_bonds: 2.266966538, balance_error: 0.0004362287412}  # J; balance_error: (sum - work) / work
@@ -44,8 +44,8 @@ files:
   breaks_csv: seed1002_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:23:59Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:50:57Z
   command: ""
   inputs:
     {}

@@ -14,9 +14,9 @@ broken_bonds: {tensile: 511, shear: 0}
 steps: 16009
 dt: 1.983368481e-07  # s
 dt_critical: 2.203742756e-07  # s
-wall_seconds: 2.081172371
-setup_seconds: 0.015290399
-particle_steps_per_second: 9261527.91
+wall_seconds: 7.650612334
+setup_seconds: 0.015207002
+particle_steps_per_second: 2519384.744
 neighbour_rebuilds: 2
 stop_reason: post_peak
 energy: {boundary_work: 2.445098246, initial: 8.485864532e-29, kinetic: 0.01104506483, bonds: 1.047203845, contacts: 0.1900257096, damping: 0.9009172899, friction: 0.01778252706, broken_bonds: 0.2795464917, balance_error: 0.000581850614}  # J; balance_error: (sum - work) / work
@@ -45,8 +45,8 @@ files:
   breaks_png: seed1003_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:16Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:51:45Z
   command: ""
   inputs:
     {}

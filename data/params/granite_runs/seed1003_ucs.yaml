@@ -14,9 +14,9 @@ broken_bonds: {tensile: 4241, shear: 0}
 steps: 21997
 dt: 1.962052775e-07  # s
 dt_critical: 2.180058639e-07  # s
-wall_seconds: 10.69082458
-setup_seconds: 0.018301334
-particle_steps_per_second: 9933893.794
+wall_seconds: 35.96062043
+setup_seconds: 0.02701669
+particle_steps_per_second: 2953272.628
 neighbour_rebuilds: 7
 stop_reason: post_peak
 energy: {boundary_work: 21.92885127, initial: 0, kinetic: 0.03055480329, bonds: 9.855879009, contacts: 0.5069084349, damping: 9.061954575, friction: 0.2570936602, broken_bonds: 2.227337087, balance_error: 0.0004959811119}  # J; balance_error: (sum - work) / work
@@ -44,8 +44,8 @@ files:
   breaks_csv: seed1003_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:24:14Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:51:38Z
   command: ""
   inputs:
     {}

@@ -1,24 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 6378984.382  # Pa, 2F/(pi D t)
-first_breaks_radius: 0.8414042065  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.1063829787  # share within R/2; uniform = 0.25
-peak_force: 12525.10655  # N
-peak_strain: 0.003149571136
+sigma_t: 6806832.29  # Pa, k 2F/(pi D t), k = 0.960285 for the flats (Wang et al. 2004)
+centre_split: true  # the failure started at the disc's centre
+first_breaks_radius: 0.6910251542  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0.1818181818  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.5947136564  # share within R/2; uniform = 0.25
+peak_force: 13917.93217  # N
+peak_strain: 0.003512630502
 particles: 1204
 bonds: 4286
 coordination_number: 7.119601329
-broken_bonds: {tensile: 225, shear: 94}
-steps: 9901
-dt: 3.342882513e-07  # s
-dt_critical: 3.714313903e-07  # s
-wall_seconds: 2.023132416
-setup_seconds: 0.006924675
-particle_steps_per_second: 5892250.999
-neighbour_rebuilds: 1
+broken_bonds: {tensile: 485, shear: 5}
+steps: 13795
+dt: 3.342590405e-07  # s
+dt_critical: 3.713989339e-07  # s
+wall_seconds: 2.702933195
+setup_seconds: 0.00596891
+particle_steps_per_second: 6144872.552
+neighbour_rebuilds: 2
 stop_reason: post_peak
-energy: {boundary_work: 1.097942782, initial: 1.103927522e-28, kinetic: 0.002613222602, bonds: 0.3278641302, contacts: 0.1662602506, damping: 0.3181283439, friction: 0.1689578828, broken_bonds: 0.114931904, balance_error: 0.000740432452}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 1.25142234, initial: 1.104120474e-28, kinetic: 0.001314118145, bonds: 0.5230038698, contacts: 0.1398598712, damping: 0.4226680756, friction: 0.02649161579, broken_bonds: 0.1390353045, balance_error: 0.0007595474252}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -31,12 +32,12 @@ specimen:
   porosity: 0.3819420795
   mean_overlap: 0.01375776405
   max_overlap: 0.06039988495
-  residual_stress: 203279536.1  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 203315066.6  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
   bulk_coordination: 8.089041096  # neighbours per sphere within 0.1 x their mean radius, over the 146 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.8220305545  # 1/s
+strain_rate: 0.6557890826  # 1/s
 files:
   curve_csv: seed1002_brazilian_curve.csv
   curve_png: seed1002_brazilian_curve.png
@@ -44,8 +45,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 32d60ef-dirty
-  date: 2026-12-25T10:16:48Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:42:54Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 2.02525558e+10  # Pa, gauge strain
-nu: 0.2059091284
-sigma_c: 35041188.79  # Pa
-E_platen: 1.732052642e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 14}
-peak_force: 68803.21333  # N
-peak_strain: 0.002474706246
+E: 2.022939826e+10  # Pa, gauge strain
+nu: 0.2067793092
+sigma_c: 37640041.28  # Pa
+E_platen: 1.756389758e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 29}
+peak_force: 73906.04825  # N
+peak_strain: 0.002821418758
 particles: 4828
 bonds: 17377
 coordination_number: 7.198425849
-broken_bonds: {tensile: 1106, shear: 732}
-steps: 13420
-dt: 3.22451118e-07  # s
-dt_critical: 3.5827902e-07  # s
-wall_seconds: 10.19654876
-setup_seconds: 0.018688786
-particle_steps_per_second: 6354283.346
-neighbour_rebuilds: 22
+broken_bonds: {tensile: 3221, shear: 112}
+steps: 22849
+dt: 3.224229416e-07  # s
+dt_critical: 3.582477129e-07  # s
+wall_seconds: 18.25530486
+setup_seconds: 0.017077975
+particle_steps_per_second: 6042899.466
+neighbour_rebuilds: 24
 stop_reason: post_peak
-energy: {boundary_work: 8.645603288, initial: 0, kinetic: 0.01956321727, bonds: 3.549634131, contacts: 0.8544734031, damping: 2.175786039, friction: 1.368541321, broken_bonds: 0.6808050924, balance_error: 0.0003701205878}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 11.14047067, initial: 0, kinetic: 0.03669447283, bonds: 4.730068071, contacts: 0.5405961743, damping: 4.076600498, friction: 0.745426855, broken_bonds: 1.013634029, balance_error: 0.0002288438082}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,20 +32,20 @@ specimen:
   porosity: 0.3856780634
   mean_overlap: 0.002724906962
   max_overlap: 0.01517647575
-  residual_stress: 37195964.21  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 37202465.57  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
   bulk_coordination: 7.913895487  # neighbours per sphere within 0.1 x their mean radius, over the 1684 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.4110152773  # 1/s
+strain_rate: 0.3278945413  # 1/s
 files:
   curve_csv: seed1004_ucs_curve.csv
   curve_png: seed1004_ucs_curve.png
   breaks_csv: seed1004_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 32d60ef-dirty
-  date: 2026-12-25T10:16:59Z
+  commit: 839b447-dirty
+  date: 2026-12-25T10:43:12Z
   command: ""
   inputs:
     {}
