@@ -9,7 +9,8 @@
 # R_n = T pi r^2, R_T = C pi r^2, friction = bond_shear_friction = tan 30, bond_gap =
 # 2 (GAMMA - 1); JCFpm gives each pair its own k_n = 2 E_C r_i r_j/(r_i + r_j) and strengths
 # from pi min(r_i, r_j)^2, rockdem every pair the same. Each code reports particle-steps per
-# second on one thread in the same session. Writes OUT/compare.md.
+# second on one thread in the same session. Writes OUT/compare_TAG.md. ENDS=strainer loads
+# Yade's cylinder through UniaxialStrainer's driven end layers instead of platens.
 # usage: [E_C=36.7e9] [T=43e6] [C=217e6] [GAMMA=1.329] scripts/jcfpm-compare.sh \
 #        [ROCKDEM_BINARY] [OUT]
 # needs yade (apt-get install yade; not a dependency of rockdem).
@@ -17,11 +18,12 @@ set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/jcfpm_compare}
 root=$(cd "$(dirname "$0")/.." && pwd)
-E_C=${E_C:-36.7e9}; T=${T:-43e6}; C=${C:-217e6}; GAMMA=${GAMMA:-1.329}
+E_C=${E_C:-36.7e9}; T=${T:-43e6}; C=${C:-217e6}; GAMMA=${GAMMA:-1.329}; ENDS=${ENDS:-platens}
 ks_kn=0.17; phi=30; density=2650; damping=0.4; ucs_rate=2.0; disc_rate=2.0
 command -v yade > /dev/null || { echo "jcfpm-compare: needs yade (apt-get install yade)" >&2; exit 2; }
 mkdir -p "$out"
 tag="E${E_C}_T${T}_C${C}_g${GAMMA}"
+[ "$ENDS" = platens ] || tag="${tag}_$ENDS"
 [ -s "$out/cylinder.txt" ] && [ -s "$out/disc.txt" ] ||
   (cd "$out" && yade -n -x -j1 "$root/scripts/yade/jcfpm_pack.py" "$out" > pack.log 2>&1)
 for test in ucs brazilian; do
@@ -30,7 +32,8 @@ for test in ucs brazilian; do
   [ -s "$out/yade_${test}_$tag.yaml" ] ||
     yade -n -x -j1 "$root/scripts/yade/jcfpm_lab.py" "$test" "$out/$packing.txt" \
       "$out/yade_${test}_$tag.yaml" "$E_C" "$ks_kn" "$T" "$C" "$phi" "$density" "$GAMMA" \
-      "$rate" "$damping" > "$out/yade_${test}_$tag.log" 2>&1
+      "$rate" "$damping" "$([ "$test" = ucs ] && echo "$ENDS" || echo platens)" \
+      > "$out/yade_${test}_$tag.log" 2>&1
   r=$(awk '!/^#/ { s += $4; n++ } END { printf "%.9g", s / n }' "$out/$packing.txt")
   python3 - "$r" > "$out/rockdem_${test}_$tag.config.yaml" <<PY
 import math, sys
@@ -47,7 +50,7 @@ PY
   "$rockdem" "$test" "$out/rockdem_${test}_$tag.config.yaml" -o "$out/rockdem_${test}_$tag.yaml" \
     --threads 1 > "$out/rockdem_${test}_$tag.log" 2>&1
 done
-python3 - "$out" "$tag" <<'PY' | tee "$out/compare_$2.md"
+python3 - "$out" "$tag" <<'PY' | tee "$out/compare_$tag.md"
 import sys
 out, tag = sys.argv[1], sys.argv[2]
 def read(path):

@@ -1,7 +1,7 @@
 # Yade 2023 JCFpm UCS or Brazilian test on a text packing ('x y z r' rows in metres), for the
 # side-by-side comparison with rockdem on the same packings (scripts/jcfpm-compare.sh).
 # usage: yade -n -x -j1 jcfpm_lab.py ucs|brazilian SPHERES.txt OUT.yaml E KS_KN T C PHI_DEG
-#        DENSITY GAMMA STRAIN_RATE DAMPING
+#        DENSITY GAMMA STRAIN_RATE DAMPING [platens|strainer]
 # JCFpm (Scholtes & Donze 2013): bonds made at the first step within GAMMA x (R1 + R2), then the
 # detection factor is reset to 1, so new contacts form only on touch; kn = 2 E R1 R2/(R1 + R2),
 # ks = KS_KN kn, bond strengths T and C times pi min(R1, R2)^2, friction angle PHI_DEG for the
@@ -11,7 +11,9 @@
 # radius; E and nu fitted between 10 % and 50 % of the peak on the strains of the central half
 # (axial from the z displacements, lateral from the radial ones). Brazilian: the disc (axis z,
 # flats at +-y) closed along y; sigma_t = k 2 F/(pi D t) with the flats' factor k of Wang et al.
-# (2004), as rockdem reports it. Writes OUT.yaml.
+# (2004), as rockdem reports it. With `strainer` (UCS only) the cylinder is loaded instead by
+# Yade's UniaxialStrainer, which drives the end layers of spheres (uniaxialTestFeatures) and
+# takes the stress on them: ends glued to the loading, as rough platens. Writes OUT.yaml.
 import math
 import sys
 import time
@@ -20,6 +22,9 @@ from yade import utils, ymport
 
 test, spheres, out = sys.argv[1], sys.argv[2], sys.argv[3]
 E, ks_kn, t_bond, c_bond, phi, density, gamma, rate, damping = map(float, sys.argv[4:13])
+ends = sys.argv[13] if len(sys.argv) > 13 else 'platens'
+if ends not in ('platens', 'strainer') or (ends == 'strainer' and test != 'ucs'):
+    sys.exit('jcfpm_lab: the loading is platens, or strainer for the UCS')
 
 mat = O.materials.append(
     JCFpmMat(type=1, young=E, poisson=ks_kn, density=density, frictionAngle=math.radians(phi),
@@ -67,9 +72,17 @@ def platen_force(walls, axis):
 if test == 'ucs':
     height = zmax - zmin
     centre = 0.5 * (zmin + zmax)
-    walls = platens(2, zmin, zmax, 0.5 * rate * height)
-    area = math.pi * rmax * rmax
-    O.engines = [ForceResetter(), collider, loop, NewtonIntegrator(damping=damping)]
+    if ends == 'strainer':
+        features = utils.uniaxialTestFeatures(axis=2)
+        strainer = UniaxialStrainer(strainRate=-rate, axis=2, asymmetry=0,
+                                    posIds=features['posIds'], negIds=features['negIds'],
+                                    crossSectionArea=features['area'], blockDisplacements=False,
+                                    blockRotations=False, setSpeeds=True)
+        O.engines = [ForceResetter(), collider, loop, strainer, NewtonIntegrator(damping=damping)]
+    else:
+        walls = platens(2, zmin, zmax, 0.5 * rate * height)
+        area = math.pi * rmax * rmax
+        O.engines = [ForceResetter(), collider, loop, NewtonIntegrator(damping=damping)]
     gauge = [i for i, p in zip(ids, xs) if abs(p[2] - centre) < 0.25 * height]
     start = {i: O.bodies[i].state.pos for i in gauge}
 
@@ -88,6 +101,8 @@ if test == 'ucs':
         return sz / szz, sr / srr
 
     def stress():
+        if ends == 'strainer':
+            return -strainer.avgStress  # compression positive
         return platen_force(walls, 2) / area
 else:
     # two platens closing along y; the disc's thickness along z
