@@ -804,12 +804,12 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
       const VerificationResult& v = results[i];
       const std::string confined =
           setup.confining_stress > 0.0 ? format(", sigma_1 %.2f MPa", v.sigma_1 / 1e6) : "";
-      progress(format(
-          "verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
-          "MPa%s%s (%s %.1f s)",
-          static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
-          v.sigma_t / 1e6, confined.c_str(), off_centre_note(v.off_centre_discs).c_str(),
-          v.from_journal() ? "journal," : "ran", v.seconds));
+      progress(
+          format("verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
+                 "MPa%s%s (%s %.1f s)",
+                 static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
+                 v.sigma_t / 1e6, confined.c_str(), off_centre_note(v.off_centre_discs).c_str(),
+                 v.from_journal() ? "journal," : "ran", v.seconds));
     }
   });
   std::vector<double> E, nu, c, t, confined;

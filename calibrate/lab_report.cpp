@@ -1,7 +1,5 @@
 #include "calibrate/lab_report.hpp"
 
-#include "calibrate/flat_disc.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -10,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "calibrate/flat_disc.hpp"
 #include "io/atomic_file.hpp"
 #include "io/content_hash.hpp"
 #include "io/particle_snapshot.hpp"
@@ -186,9 +185,9 @@ void write_lab_result(const std::string& result_path, const LabConfig& config, c
       << (r.fit_last - r.fit_first) << YAML::EndMap;
   } else {
     y << YAML::Key << "sigma_t" << YAML::Value << r.sigma_t
-      << YAML::Comment("Pa, k 2F/(pi D t), k = " + std::to_string(flat_disc_factor(
-                                                        r.container.flat_angle)) +
-                       " for the flats (Wang et al. 2004)");
+      << YAML::Comment(
+             "Pa, k 2F/(pi D t), k = " + std::to_string(flat_disc_factor(r.container.flat_angle)) +
+             " for the flats (Wang et al. 2004)");
     y << YAML::Key << "centre_split" << YAML::Value << r.centre_split
       << YAML::Comment(r.centre_split ? "the failure started at the disc's centre"
                                       : "NOT a tensile strength: the failure started away from "

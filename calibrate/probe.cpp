@@ -1,8 +1,7 @@
 #include "calibrate/probe.hpp"
 
-#include <limits>
-
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "calibrate/lab_brazilian.hpp"

@@ -1121,8 +1121,8 @@ std::size_t Simulation::memory_bytes() const {
                   bytes(p.orientation) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia) +
                   bytes(p.fixed) + bytes(position_at_rebuild_) + bytes(damping_work_);
   b += bytes(bonds_) + bytes(bond_rest_) + bytes(bond_reduced_mass_) + bytes(bond_intact_) +
-       bytes(bond_separated_) +
-       bytes(bond_failure_) + bytes(bond_gather_start_) + bytes(bond_gather_);
+       bytes(bond_separated_) + bytes(bond_failure_) + bytes(bond_gather_start_) +
+       bytes(bond_gather_);
   for (const auto& list : bonded_to_) b += bytes(list) + sizeof(list);
   b += bytes(contacts_) + bytes(contact_gather_start_) + bytes(contact_gather_);
   for (const auto& w : walls_) b += bytes(w.candidates) + bytes(w.shear);

@@ -21,7 +21,7 @@ double Simulation::element_max_frequency() const {
   // grows (a bond stretches by its breaking strain at most, under 1 %).
   auto sphere_pair = [&](int i, int j, double length, double k_roll) {
     const double stretch = std::max(1.0, length / (p.radius[i] + p.radius[j]));
-    return InteractionStiffness{i, j, k_n, k_T, stretch * p.radius[i], stretch * p.radius[j],
+    return InteractionStiffness{i,     j, k_n, k_T, stretch * p.radius[i], stretch * p.radius[j],
                                 k_roll};
   };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
@@ -34,11 +34,9 @@ double Simulation::element_max_frequency() const {
   }
   // Walls and tools touch a sphere within its radius: the radius bounds the lever.
   for (const auto& w : walls_)
-    for (int a : w.candidates)
-      list.push_back({a, -1, w.stiffness, w.shear_stiffness, p.radius[a]});
+    for (int a : w.candidates) list.push_back({a, -1, w.stiffness, w.shear_stiffness, p.radius[a]});
   for (const auto& t : tools_)
-    for (int a : t.candidates)
-      list.push_back({a, -1, t.stiffness, t.shear_stiffness, p.radius[a]});
+    for (int a : t.candidates) list.push_back({a, -1, t.stiffness, t.shear_stiffness, p.radius[a]});
   // An anchor acts at the centre: a spring to ground with no lever, so no rotational mode.
   for (std::size_t k = 0; k < anchors_.sphere.size(); ++k)
     list.push_back({anchors_.sphere[k], -1, anchors_.params[k].stiffness.maxCoeff(), 0.0, 0.0});

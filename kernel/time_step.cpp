@@ -17,8 +17,7 @@ double interaction_frequency(double k_n, double k_T, double mi, double Ji, doubl
     const double rolling = k_roll * (1.0 / Ji + (second ? 1.0 / Jj : 0.0));
     const double coupling = (second ? aj / Jj : 0.0) - ai / Ji;
     const double half_sum = 0.5 * (tangential + rolling), half_diff = 0.5 * (tangential - rolling);
-    tangential =
-        half_sum + std::sqrt(half_diff * half_diff + k_T * k_roll * coupling * coupling);
+    tangential = half_sum + std::sqrt(half_diff * half_diff + k_T * k_roll * coupling * coupling);
   }
   return std::sqrt(std::max(k_n * inv_m, tangential));
 }

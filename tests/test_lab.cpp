@@ -240,11 +240,11 @@ TEST(Lab, ParamsFileSuppliesTheCalibratedRock) {
   EXPECT_EQ(ucs.loading.approach_factor, 4.0);
   // The file's loading control, unless the config names one.
   EXPECT_EQ(ucs.loading.control, calibrate::LoadingControl::kRamp);
-  EXPECT_EQ(ts::lab_config("params: " + params + "\n" + specimen +
-                               "loading: {control: output_samples}\n",
-                           LabTest::kUcs)
-                .loading.control,
-            calibrate::LoadingControl::kOutputSamples);
+  EXPECT_EQ(
+      ts::lab_config("params: " + params + "\n" + specimen + "loading: {control: output_samples}\n",
+                     LabTest::kUcs)
+          .loading.control,
+      calibrate::LoadingControl::kOutputSamples);
   const auto rate = [&](const char* key) {
     return file.section("loading").quantity(key, io::dim::kRate, io::Range::positive());
   };

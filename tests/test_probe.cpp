@@ -101,9 +101,9 @@ TEST(Probe, DiscsThatDoNotSplitFromTheCentreAreLeftOut) {
   const calibrate::MicroParameters crushing{5e7, 0.4 * 5e7, 50.0, 50.0, 0.5};  // R_T = R_n
   std::vector<calibrate::LabResult> discs;
   for (int k = 0; k < s.discs_per_packing; ++k)
-    discs.push_back(calibrate::run_brazilian(
-        calibrate::lab_config_for(s, crushing, calibrate::disc_seed(kSeed, k),
-                                  calibrate::LabTest::kBrazilian, calibrate::ProbeKind::kStrength)));
+    discs.push_back(calibrate::run_brazilian(calibrate::lab_config_for(
+        s, crushing, calibrate::disc_seed(kSeed, k), calibrate::LabTest::kBrazilian,
+        calibrate::ProbeKind::kStrength)));
   double sum = 0.0;
   int split = 0;
   for (const auto& d : discs)

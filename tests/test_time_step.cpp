@@ -27,10 +27,8 @@ TEST(TimeStep, ElementEstimateBoundsAChainPairEstimateDoesNot) {
   for (int i = 0; i + 1 < n; ++i) springs.push_back({i, i + 1, k, 0.0, r, r});
   std::vector<double> mass(n, m), inertia(n, 0.4 * m * r * r);
   const double exact = 2.0 * std::sqrt(k / m) * std::sin(std::numbers::pi * (n - 1) / (2.0 * n));
-  const double element =
-      estimate_max_frequency(springs, mass, inertia, TimeStepEstimate::kElement);
-  const double pair =
-      estimate_max_frequency(springs, mass, inertia, TimeStepEstimate::kPair);
+  const double element = estimate_max_frequency(springs, mass, inertia, TimeStepEstimate::kElement);
+  const double pair = estimate_max_frequency(springs, mass, inertia, TimeStepEstimate::kPair);
   EXPECT_GE(element, exact);
   EXPECT_LT(element, 1.001 * 2.0 * std::sqrt(k / m));  // and tight
   EXPECT_LT(pair, 0.75 * exact);                       // the literal estimate is unsafe here
@@ -83,8 +81,7 @@ double run_pair_with_step(FreePair f, double dt, long steps) {
   double worst = 0.0;  // the bond's own coordinates: stretch and shear
   for (long n = 0; n < steps; ++n) {
     s.step();
-    const double stretch =
-        (s.particles().position[1] - s.particles().position[0]).norm() - f.rest;
+    const double stretch = (s.particles().position[1] - s.particles().position[0]).norm() - f.rest;
     worst = std::max({worst, std::abs(stretch), s.bonds().shear[0].norm()});
   }
   return worst;
@@ -158,8 +155,8 @@ TEST(TimeStep, BondAcrossAGapShearsAtItsContactLever) {
   EXPECT_NEAR(estimated_critical_step(f), 2.0 / exact, 1e-9 * 2.0 / exact);
   EXPECT_LT(run_pair(0.98, kt, kick, 20000, 0.0, gap), 1e-6);
   EXPECT_THROW(run_pair(1.05, kt, kick, 20000, 0.0, gap), InstabilityError);
-  const double radius_lever = interaction_frequency(kPairStiffness, kt * kPairStiffness, m, J, r,
-                                                    m, J, r);
+  const double radius_lever =
+      interaction_frequency(kPairStiffness, kt * kPairStiffness, m, J, r, m, J, r);
   EXPECT_NEAR(exact / radius_lever, 1.30, 0.005);
   EXPECT_THROW(run_pair_with_step(f, 0.9 * 2.0 / radius_lever, 20000), InstabilityError);
 }

@@ -299,8 +299,8 @@ TEST(TwoParticle, ShearFailureUnderCompressionSlidesOnAtTheCoulombLimit) {
   // Energy: what the contact keeps is not booked as released.
   const double released = s.energy().broken;
   const double bond_energy = 0.5 * kRt * kRt / kKt + 0.5 * kKn * squeeze * squeeze;
-  const double kept = 0.5 * kKn * squeeze * squeeze + 0.5 * (0.5 * kKn * squeeze) *
-                                                          (0.5 * kKn * squeeze) / kKt;
+  const double kept =
+      0.5 * kKn * squeeze * squeeze + 0.5 * (0.5 * kKn * squeeze) * (0.5 * kKn * squeeze) / kKt;
   EXPECT_NEAR(released, bond_energy - kept, 0.02 * (bond_energy - kept));
 }
 
@@ -387,6 +387,6 @@ TEST(TwoParticle, OverlappingBondBrokenInTensionTouchesAtTheSurfaces) {
   ASSERT_EQ(s.breaks().size(), 1u);
   EXPECT_EQ(push_at(s, rest + 1e-5), 0.0);
   EXPECT_NEAR(push_at(s, rest - 5e-6), kKn * 5e-6, 1e-6 * kKn * 5e-6);  // from its rest length
-  EXPECT_EQ(push_at(s, 2 * kRadius + 1e-6), 0.0);  // apart from the surfaces
+  EXPECT_EQ(push_at(s, 2 * kRadius + 1e-6), 0.0);                       // apart from the surfaces
   EXPECT_NEAR(push_at(s, 2 * kRadius - 1e-6), kKn * 1e-6, 1e-6 * kKn * 1e-6);
 }
