@@ -101,10 +101,12 @@ TEST(Scaling, StrengthsScaleAtAFixedBreakingStretch) {
   setup.dimensionless_rate = 1e-2;
   calibrate::Journal journal("");
   auto strengths = [&](double k_n, double R_n) {
-    const calibrate::MicroParameters m{k_n, 0.3 * k_n, R_n, 2.0 * R_n, 0.5};
-    return calibrate::run_probe(setup, m, 3, calibrate::ProbeKind::kStrength, journal).response;
+    // R_T = 4 R_n, packing 1: a disc that splits from its centre, so that sigma_t is measured.
+    const calibrate::MicroParameters m{k_n, 0.3 * k_n, R_n, 4.0 * R_n, 0.5};
+    return calibrate::run_probe(setup, m, 1, calibrate::ProbeKind::kStrength, journal).response;
   };
   const auto base = strengths(5e7, 50.0);  // beta = 2e-3
+  ASSERT_TRUE(std::isfinite(base.tensile));
   const auto stiffer = strengths(2e8, 200.0);
   const auto shorter = strengths(5e7, 12.5);  // beta = 5e-4
   EXPECT_NEAR(stiffer.compressive, base.compressive, 0.01 * base.compressive);

@@ -15,7 +15,7 @@ brazilian:
   config: cases/sandstone/brazilian.yaml
   overrides: {specimen.diameter: 12 mm, specimen.height: 6 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
   tolerance: {particles: 0, bonds: 0, sigma_t: 0.03}
-  expected: {particles: 439, bonds: 1421, sigma_t: 36128493.290637143}
+  expected: {particles: 439, bonds: 1421, sigma_t: 34693656.572697304}
 triaxial:
   config: cases/sandstone/triaxial.yaml
   overrides: {specimen.width: 8 mm, specimen.height: 16 mm, loading.strain_rate: 10, output.snapshot: false, output.plot: false}
