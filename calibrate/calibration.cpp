@@ -213,28 +213,23 @@ Proposal propose(const CalibrationOutcome& o, const CalibrationTarget& g,
   return p;
 }
 
-// sigma_t is the mean over the packings whose discs split from their centre (a packing whose
-// discs all crushed has none: NaN); NaN if none did.
 // What the terminal says of a packing's discs that did not split from their centre.
-std::string off_centre_note(int discs) {
+std::string off_centre_note(int discs, int of) {
   if (discs == 0) return "";
-  return format("; %d disc%s did not split from the centre and %s left out of sigma_t", discs,
-                discs == 1 ? "" : "s", discs == 1 ? "is" : "are");
+  return format(discs < of ? "; %d of %d discs did not split from the centre (left out of sigma_t)"
+                           : "; %d of %d discs did not split from the centre: sigma_t is not a "
+                             "tensile strength",
+                discs, of);
 }
 
 DimensionlessMacro mean_of(const std::vector<ProbeResult>& runs) {
   DimensionlessMacro m;
-  int tensile_runs = 0;
   for (const auto& r : runs) {
     m.modulus += r.response.modulus / runs.size();
     m.poisson += r.response.poisson / runs.size();
     m.compressive += r.response.compressive / runs.size();
-    if (std::isfinite(r.response.tensile)) {
-      m.tensile += r.response.tensile;
-      ++tensile_runs;
-    }
+    m.tensile += r.response.tensile / runs.size();
   }
-  m.tensile = tensile_runs > 0 ? m.tensile / tensile_runs : std::nan("");
   return m;
 }
 
@@ -355,8 +350,8 @@ std::vector<std::vector<ProbeResult>> Driver::probe_all(const std::vector<MicroP
                kind == ProbeKind::kElastic ? "elastic " : "strength", m.k_T / m.k_n, m.R_T / m.R_n,
                static_cast<unsigned long long>(seeds[i]), run.response.modulus,
                run.response.poisson, run.response.compressive, run.response.tensile,
-               off_centre_note(run.off_centre_discs).c_str(), run.from_journal ? "journal," : "ran",
-               run.seconds));
+               off_centre_note(run.off_centre_discs, opt_.setup.discs_per_packing).c_str(),
+               run.from_journal ? "journal," : "ran", run.seconds));
   });
   for (std::size_t j = 0; j < points.size(); ++j) record_probe(points[j], kind, round, runs[j]);
   return runs;
@@ -397,7 +392,6 @@ DimensionlessMacro Driver::screening_correction() const {
     if (p.kind != ProbeKind::kStrength || p.packings < all) continue;
     all_c += p.mean.compressive;
     screen_c += p.screening_mean.compressive;
-    if (!std::isfinite(p.mean.tensile) || !std::isfinite(p.screening_mean.tensile)) continue;
     all_t += p.mean.tensile;
     screen_t += p.screening_mean.tensile;
   }
@@ -424,8 +418,7 @@ void Driver::refit() {
       const double c = p.mean.compressive * (screened ? draw.compressive : 1.0);
       const double t = p.mean.tensile * (screened ? draw.tensile : 1.0);
       compressive.push_back({q, c, std::sqrt(n) / (0.04 * c), z});
-      // Where every disc crushed or cracked off-centre there is no tensile strength to fit.
-      if (std::isfinite(t)) tensile.push_back({q, t, std::sqrt(n) / (0.05 * t), z});
+      tensile.push_back({q, t, std::sqrt(n) / (0.05 * t), z});
     }
   }
   o_.poisson.fit(nu);
@@ -536,7 +529,7 @@ Achieved achieved_from(const std::vector<ProbeResult>& runs, const MicroParamete
     E.push_back(p.response.modulus * m.k_n / r);
     nu.push_back(p.response.poisson);
     c.push_back(p.response.compressive * m.R_n / (r * r));
-    if (std::isfinite(p.response.tensile)) t.push_back(p.response.tensile * m.R_n / (r * r));
+    t.push_back(p.response.tensile * m.R_n / (r * r));
   }
   return {statistic_of(E), statistic_of(nu), statistic_of(c), statistic_of(t), {}, {}};
 }
@@ -808,7 +801,8 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
           format("verify   seed %llu: E %.1f MPa, nu %.4f, sigma_c %.2f MPa, sigma_t %.2f "
                  "MPa%s%s (%s %.1f s)",
                  static_cast<unsigned long long>(seeds[i]), v.E / 1e6, v.nu, v.sigma_c / 1e6,
-                 v.sigma_t / 1e6, confined.c_str(), off_centre_note(v.off_centre_discs).c_str(),
+                 v.sigma_t / 1e6, confined.c_str(),
+                 off_centre_note(v.off_centre_discs, setup.discs_per_packing).c_str(),
                  v.from_journal() ? "journal," : "ran", v.seconds));
     }
   });
@@ -817,7 +811,7 @@ Achieved verify(const CalibrationSetup& setup, const MicroParameters& micro,
     E.push_back(r.E);
     nu.push_back(r.nu);
     c.push_back(r.sigma_c);
-    if (std::isfinite(r.sigma_t)) t.push_back(r.sigma_t);
+    t.push_back(r.sigma_t);
     if (setup.confining_stress > 0.0) confined.push_back(r.sigma_1);
     if (runs) *runs += r.tests_run;
     if (seconds) *seconds += r.seconds;

@@ -1,7 +1,6 @@
 #include "calibrate/probe.hpp"
 
 #include <cstdio>
-#include <limits>
 #include <stdexcept>
 
 #include "calibrate/lab_brazilian.hpp"
@@ -43,10 +42,13 @@ std::string probe_key(const CalibrationSetup& s, const MicroParameters& m, std::
 namespace {
 
 struct DiscMean {
-  /// Mean over the discs that split from their centre [Pa]; NaN if none did: a disc that
-  /// crushed under its flats or cracked off-centre measured no tensile strength.
+  /// A packing's sigma_t [Pa]: the mean of its discs that split from their centre, so that a
+  /// disc that crushed under its flats or cracked off-centre is left out beside one that
+  /// split; where none did (always so for a flagged disc with one disc per packing), the mean
+  /// of all of them, which is how the rock behaves at these parameters, and the count says so.
+  /// The fit and the verification take the same rule, so that a round trip stays one.
   double sigma_t = 0;
-  int off_centre = 0;  ///< discs left out for that
+  int off_centre = 0;  ///< discs that did not split from their centre
   double seconds = 0, steps = 0;
 };
 
@@ -55,14 +57,15 @@ struct DiscMean {
 DiscMean run_discs(const CalibrationSetup& s, const MicroParameters& m, std::uint64_t seed,
                    ProbeKind kind, const std::string& output_stem) {
   DiscMean out;
-  double sum = 0.0;
+  double split = 0.0, all = 0.0;
   for (int k = 0; k < s.discs_per_packing; ++k) {
     LabConfig config = lab_config_for(s, m, disc_seed(seed, k), LabTest::kBrazilian, kind);
     const LabResult disc = run_brazilian(config);
     if (disc.centre_split)
-      sum += disc.sigma_t;
+      split += disc.sigma_t;
     else
       ++out.off_centre;
+    all += disc.sigma_t;
     out.seconds += disc.wall_seconds + disc.setup_seconds;
     out.steps += static_cast<double>(disc.steps);
     if (!output_stem.empty()) {
@@ -72,8 +75,8 @@ DiscMean run_discs(const CalibrationSetup& s, const MicroParameters& m, std::uin
       write_lab_result(output_stem + name, config, disc, {"<calibration>", 1, "", {}});
     }
   }
-  const int split = s.discs_per_packing - out.off_centre;
-  out.sigma_t = split > 0 ? sum / split : std::numeric_limits<double>::quiet_NaN();
+  const int centred = s.discs_per_packing - out.off_centre;
+  out.sigma_t = centred > 0 ? split / centred : all / s.discs_per_packing;
   return out;
 }
 

@@ -15,8 +15,7 @@ struct ProbeResult {
   double steps = 0;             ///< time steps of all its tests
   int dem_runs = 0;             ///< laboratory tests this probe ran (0 if journaled)
   bool from_journal = false;
-  /// Brazilian discs left out because they did not split from their centre; with all of them
-  /// left out, response.tensile is NaN (the probe measured no tensile strength).
+  /// Brazilian discs that did not split from their centre (see DiscMean in probe.cpp).
   int off_centre_discs = 0;
 };
 
@@ -39,8 +38,7 @@ struct VerificationResult {
   double sigma_1 = 0;  ///< the triaxial test's peak axial stress [Pa]; 0 when none ran
   double seconds = 0;
   int tests_run = 0;  ///< laboratory tests simulated for it (0 if all journaled)
-  /// Discs left out of sigma_t because they did not split from their centre; NaN sigma_t if
-  /// every disc was.
+  /// Brazilian discs that did not split from their centre (see DiscMean in probe.cpp).
   int off_centre_discs = 0;
   bool from_journal() const { return tests_run == 0; }  ///< every test read back
 };

@@ -25,16 +25,17 @@ const calibrate::MicroParameters kMicro{5e7, 0.3 * 5e7, 50.0, 200.0, 0.5};
 constexpr std::uint64_t kSeed = 1;
 
 // The discs run on their own, by the lab's Brazilian test, as a user would run them: the mean
-// of those that split from their centre [Pa].
+// of those that split from their centre, or of all if none did [Pa].
 double mean_of_discs(const calibrate::CalibrationSetup& s, calibrate::ProbeKind kind) {
-  double sum = 0.0;
+  double sum = 0.0, all = 0.0;
   int split = 0;
   for (int k = 0; k < s.discs_per_packing; ++k) {
     const auto disc = calibrate::run_brazilian(calibrate::lab_config_for(
         s, kMicro, calibrate::disc_seed(kSeed, k), calibrate::LabTest::kBrazilian, kind));
     if (disc.centre_split) sum += disc.sigma_t, ++split;
+    all += disc.sigma_t;
   }
-  return sum / split;
+  return split > 0 ? sum / split : all / s.discs_per_packing;
 }
 
 }  // namespace
@@ -95,7 +96,8 @@ TEST(Probe, VerificationAveragesTheDiscsAndWritesEachOne) {
 }
 
 // A disc that does not split from its centre measured no tensile strength: a probe's sigma_t
-// is the mean of the discs that did, with the others counted and journaled; with none, NaN.
+// is the mean of the discs that did, with the others counted and journaled; where none did,
+// the mean of all.
 TEST(Probe, DiscsThatDoNotSplitFromTheCentreAreLeftOut) {
   auto s = small_setup(3);
   const calibrate::MicroParameters crushing{5e7, 0.4 * 5e7, 50.0, 50.0, 0.5};  // R_T = R_n
@@ -104,10 +106,12 @@ TEST(Probe, DiscsThatDoNotSplitFromTheCentreAreLeftOut) {
     discs.push_back(calibrate::run_brazilian(calibrate::lab_config_for(
         s, crushing, calibrate::disc_seed(kSeed, k), calibrate::LabTest::kBrazilian,
         calibrate::ProbeKind::kStrength)));
-  double sum = 0.0;
+  double sum = 0.0, all = 0.0;
   int split = 0;
-  for (const auto& d : discs)
+  for (const auto& d : discs) {
     if (d.centre_split) sum += d.sigma_t, ++split;
+    all += d.sigma_t;
+  }
   const auto dir = ts::scratch("probe-off-centre");
   calibrate::Journal journal((dir / "journal").string());
   const auto probe =
@@ -115,10 +119,8 @@ TEST(Probe, DiscsThatDoNotSplitFromTheCentreAreLeftOut) {
   ASSERT_GT(s.discs_per_packing - split, 0) << "no disc crushed: the test shows nothing";
   EXPECT_EQ(probe.off_centre_discs, s.discs_per_packing - split);
   const double r = s.radius;
-  if (split > 0)
-    EXPECT_NEAR(probe.response.tensile * crushing.R_n / (r * r), sum / split, 1e-9 * sum / split);
-  else
-    EXPECT_TRUE(std::isnan(probe.response.tensile));
+  const double expected = split > 0 ? sum / split : all / s.discs_per_packing;
+  EXPECT_NEAR(probe.response.tensile * crushing.R_n / (r * r), expected, 1e-9 * expected);
   // Read back from the journal, the count comes with it.
   calibrate::Journal again((dir / "journal").string());
   const auto read =
