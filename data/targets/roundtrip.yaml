@@ -3,7 +3,7 @@
 # scripts/roundtrip-benchmark.sh; eight fitting and eight verification packings:
 # docs/calibration.md, "Verification noise").
 rock: roundtrip
-target: {E: 19518.954083680837 MPa, nu: 0.2063026835, sigma_c: 34.951655823065146 MPa, sigma_t: 6.6456441661305261 MPa}
+target: {E: 19518.954083680837 MPa, nu: 0.2063026835, sigma_c: 34.951655823065146 MPa, sigma_t: 6.3551736498108777 MPa}
 density: 2600 kg/m^3
 radius: 1.785714286 mm
 seeds: [1, 2, 3, 4, 5, 6, 7, 8]

@@ -1,25 +1,25 @@
 test: brazilian
 config: <calibration>
-sigma_t: 6806832.29  # Pa, k 2F/(pi D t), k = 0.960285 for the flats (Wang et al. 2004)
+sigma_t: 6409068.303  # Pa, k 2F/(pi D t), k = 0.960285 for the flats (Wang et al. 2004)
 centre_split: true  # the failure started at the disc's centre
-first_breaks_radius: 0.6910251542  # mean rho/R of the first pre-peak breaks; uniform = 0.67
-first_breaks_central_fraction: 0.1818181818  # share of those within R/2; uniform = 0.25
-prepeak_breaks_central_fraction: 0.5947136564  # share within R/2; uniform = 0.25
-peak_force: 13917.93217  # N
-peak_strain: 0.003512630502
+first_breaks_radius: 0.7662600605  # mean rho/R of the first pre-peak breaks; uniform = 0.67
+first_breaks_central_fraction: 0  # share of those within R/2; uniform = 0.25
+prepeak_breaks_central_fraction: 0.6477987421  # share within R/2; uniform = 0.25
+peak_force: 13104.62401  # N
+peak_strain: 0.003166985191
 particles: 1204
 bonds: 4286
 coordination_number: 7.119601329
-broken_bonds: {tensile: 485, shear: 5}
-steps: 13795
-dt: 3.342590405e-07  # s
-dt_critical: 3.713989339e-07  # s
-wall_seconds: 2.702933195
-setup_seconds: 0.00596891
-particle_steps_per_second: 6144872.552
-neighbour_rebuilds: 2
+broken_bonds: {tensile: 447, shear: 0}
+steps: 13105
+dt: 3.344929634e-07  # s
+dt_critical: 3.716588482e-07  # s
+wall_seconds: 2.527695209
+setup_seconds: 0.003234186
+particle_steps_per_second: 6242216.207
+neighbour_rebuilds: 1
 stop_reason: post_peak
-energy: {boundary_work: 1.25142234, initial: 1.104120474e-28, kinetic: 0.001314118145, bonds: 0.5230038698, contacts: 0.1398598712, damping: 0.4226680756, friction: 0.02649161579, broken_bonds: 0.1390353045, balance_error: 0.0007595474252}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 1.069950083, initial: 1.102576713e-28, kinetic: 0.0009842648606, bonds: 0.4626952433, contacts: 0.1248864946, damping: 0.3643234504, friction: 0.007600522439, broken_bonds: 0.1103676261, balance_error: 0.0008481875192}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,12 +32,12 @@ specimen:
   porosity: 0.3819420795
   mean_overlap: 0.01375776405
   max_overlap: 0.06039988495
-  residual_stress: 203315066.6  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 203030795.1  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
   bulk_coordination: 8.089041096  # neighbours per sphere within 0.1 x their mean radius, over the 146 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.6557890826  # 1/s
+strain_rate: 0.6308847292  # 1/s
 files:
   curve_csv: seed1002_brazilian_curve.csv
   curve_png: seed1002_brazilian_curve.png
@@ -45,8 +45,8 @@ files:
   breaks_png: seed1002_brazilian_breaks.png
 provenance:
   rockdem: 0.1.0
-  commit: 839b447-dirty
-  date: 2026-12-25T10:42:54Z
+  commit: d15073b-dirty
+  date: 2026-12-25T11:50:44Z
   command: ""
   inputs:
     {}

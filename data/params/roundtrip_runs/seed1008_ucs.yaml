@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.945196076e+10  # Pa, gauge strain
-nu: 0.2047796951
-sigma_c: 35474957.64  # Pa
-E_platen: 1.832116211e+10  # Pa, platen strain
+E: 1.952636741e+10  # Pa, gauge strain
+nu: 0.2043963132
+sigma_c: 34485224.68  # Pa
+E_platen: 1.836325356e+10  # Pa, platen strain
 fit: {stress_window: [0.1, 0.5], samples: 9}
-peak_force: 69654.91647  # N
-peak_strain: 0.002358734369
+peak_force: 67711.58035  # N
+peak_strain: 0.002286388012
 particles: 4828
 bonds: 17213
 coordination_number: 7.130488815
-broken_bonds: {tensile: 2853, shear: 94}
-steps: 16864
-dt: 3.25827205e-07  # s
-dt_critical: 3.620302278e-07  # s
-wall_seconds: 13.00594706
-setup_seconds: 0.01897158
-particle_steps_per_second: 6260166.342
-neighbour_rebuilds: 14
+broken_bonds: {tensile: 3432, shear: 0}
+steps: 18621
+dt: 3.255215851e-07  # s
+dt_critical: 3.616906501e-07  # s
+wall_seconds: 10.50756995
+setup_seconds: 0.010363427
+particle_steps_per_second: 8555944.753
+neighbour_rebuilds: 21
 stop_reason: post_peak
-energy: {boundary_work: 9.973402044, initial: 9.363790945e-28, kinetic: 0.03682363309, bonds: 4.097070996, contacts: 0.3867306939, damping: 3.763212416, friction: 0.774562943, broken_bonds: 0.9177850985, balance_error: 0.0002791160781}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 10.37019793, initial: 9.350698658e-28, kinetic: 0.02255853066, bonds: 4.975014647, contacts: 0.3808979578, damping: 3.897115071, friction: 0.1976390837, broken_bonds: 0.9027124059, balance_error: 0.0005534868068}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,20 +32,20 @@ specimen:
   porosity: 0.3895395575
   mean_overlap: 0.001314415842
   max_overlap: 0.007156735527
-  residual_stress: 17424821.27  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 17400458.19  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
   bulk_coordination: 7.829484902  # neighbours per sphere within 0.1 x their mean radius, over the 1689 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.3278945413  # 1/s
+strain_rate: 0.3154423646  # 1/s
 files:
   curve_csv: seed1008_ucs_curve.csv
   curve_png: seed1008_ucs_curve.png
   breaks_csv: seed1008_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 839b447-dirty
-  date: 2026-12-25T10:43:44Z
+  commit: d15073b-dirty
+  date: 2026-12-25T11:51:28Z
   command: ""
   inputs:
     {}

@@ -1,25 +1,25 @@
 test: ucs
 config: <calibration>
-E: 1.886376487e+10  # Pa, gauge strain
-nu: 0.2333568545
-sigma_c: 79735847.8  # Pa
-E_platen: 1.745356552e+10  # Pa, platen strain
-fit: {stress_window: [0.1, 0.5], samples: 24}
-peak_force: 156560.9711  # N
-peak_strain: 0.006131888158
+E: 1.886313153e+10  # Pa, gauge strain
+nu: 0.2334008686
+sigma_c: 79777226.96  # Pa
+E_platen: 1.744923371e+10  # Pa, platen strain
+fit: {stress_window: [0.1, 0.5], samples: 25}
+peak_force: 156642.2188  # N
+peak_strain: 0.005788322624
 particles: 4828
 bonds: 17122
 coordination_number: 7.092792046
-broken_bonds: {tensile: 3739, shear: 0}
-steps: 19681
-dt: 3.211011383e-07  # s
-dt_critical: 3.567790426e-07  # s
-wall_seconds: 10.3617116
-setup_seconds: 0.010193236
-particle_steps_per_second: 9170286.888
+broken_bonds: {tensile: 3706, shear: 0}
+steps: 19585
+dt: 3.20540578e-07  # s
+dt_critical: 3.561561977e-07  # s
+wall_seconds: 9.925584368
+setup_seconds: 0.015273598
+particle_steps_per_second: 9526530.277
 neighbour_rebuilds: 29
 stop_reason: post_peak
-energy: {boundary_work: 66.6199694, initial: 0, kinetic: 0.09740535343, bonds: 30.99037493, contacts: 1.959167689, damping: 26.4373567, friction: 0.9778706876, broken_bonds: 6.194026512, balance_error: 0.0005438680004}  # J; balance_error: (sum - work) / work
+energy: {boundary_work: 65.20788907, initial: 0, kinetic: 0.0743937424, bonds: 31.57668672, contacts: 2.060185947, damping: 24.44166203, friction: 0.9642727006, broken_bonds: 6.129116286, balance_error: 0.000589320626}  # J; balance_error: (sum - work) / work
 escaped_particles: 0  # fragments frozen after leaving the domain
 threads: 1
 specimen:
@@ -32,20 +32,20 @@ specimen:
   porosity: 0.3894006318
   mean_overlap: 0.001173937464
   max_overlap: 0.00669470127
-  residual_stress: 16269812.4  # Pa, if the overlaps were unbonded; bonds are stress-free as made
+  residual_stress: 16270901.64  # Pa, if the overlaps were unbonded; bonds are stress-free as made
   generation_seconds: 0
   from_cache: true
   bulk_coordination: 7.836026332  # neighbours per sphere within 0.1 x their mean radius, over the 1671 spheres 5 mean radii or more from the walls
 damping: {local: 0.7, viscous: 0}
-strain_rate: 0.8307690931  # 1/s
+strain_rate: 0.8256253386  # 1/s
 files:
   curve_csv: seed1002_ucs_curve.csv
   curve_png: seed1002_ucs_curve.png
   breaks_csv: seed1002_ucs_breaks.csv
 provenance:
   rockdem: 0.1.0
-  commit: 2497382-dirty
-  date: 2026-12-25T10:20:25Z
+  commit: d15073b-dirty
+  date: 2026-12-25T11:46:00Z
   command: ""
   inputs:
     {}
