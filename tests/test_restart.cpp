@@ -163,7 +163,7 @@ TEST_P(RestartSpectral, TimeStepContinuesBitForBit) {
   if (interval > 1) expect_schedule_kept(files.restart, interval, whole, continued);
 }
 
-INSTANTIATE_TEST_SUITE_P(Interval, RestartSpectral, ::testing::Values(1, 7));
+INSTANTIATE_TEST_SUITE_P(Interval, RestartSpectral, ::testing::Values(1, 9));
 
 TEST(Restart, CutKilledWithSigkillAndRestartedWritesTheSameForces) {
   const auto dir = ts::scratch("restart-kill");

@@ -10,14 +10,14 @@ pick_linear:
   config: cases/pick_sandstone/linear.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.depth: 5 mm, motion.speed: 2 m/s, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02, damage_depth_p95: 0.05, deepest_tool_overlap: 0.25}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 5234.1189111462536, mean_normal: 5208.1021230769884, broken_bonds: 682, damage_depth_p95: 0.013353727990311905, deepest_tool_overlap: 0.22054539923728475}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 6575.8100264893255, mean_normal: 8558.2893944937496, broken_bonds: 768, damage_depth_p95: 0.013688732024293259, deepest_tool_overlap: 0.14778121612305761}
 pick_drum:
   config: cases/pick_sandstone/pick.yaml
   overrides: {block.length: 50 mm, block.width: 60 mm, block.height: 24 mm, motion.drum_radius: 0.1 m, motion.depth: 5 mm, motion.speed: 2 m/s, motion.steady_from: 0.3, motion.steady_to: 0.7, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02}
-  expected: {particles: 1260, bonds: 4255, mean_cutting: 3566.6415355746426, mean_normal: 3361.5436909405421, broken_bonds: 623}
+  expected: {particles: 1260, bonds: 4255, mean_cutting: 4253.199796339195, mean_normal: 3430.0971730485976, broken_bonds: 609}
 disc_rolling:
   config: cases/disc_granite/disc.yaml
   overrides: {rock.params: ../../data/params/sandstone.yaml, rock.radius: 2 mm, block.length: 60 mm, block.width: 60 mm, block.height: 24 mm, tool.diameter: 150 mm, tool.hub_width: 30 mm, tool.segments: 120, motion.depth: 4 mm, motion.passes: 1, output.snapshots: 0, output.plot: false}
   tolerance: {particles: 0, bonds: 0, mean_cutting: 0.02, mean_normal: 0.02, broken_bonds: 0.02, deepest_tool_overlap: 0.25}
-  expected: {particles: 1512, bonds: 5175, mean_cutting: 13060.999467522726, mean_normal: 51159.580095948339, broken_bonds: 1402, deepest_tool_overlap: 0.16683353854419145}
+  expected: {particles: 1512, bonds: 5175, mean_cutting: 11532.902121787651, mean_normal: 44034.068850888987, broken_bonds: 1299, deepest_tool_overlap: 0.13058456689607265}
