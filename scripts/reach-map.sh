@@ -5,9 +5,12 @@
 # angle, 30 degrees, for the signed Mohr-Coulomb envelope of the bonds and for contacts
 # (bond_shear_friction = friction = tan 30), k_T/k_n = 0.17. Specimens of the calibration's
 # shape (a 50 x 100 mm cylinder, a 50 x 25 mm disc on 20-degree flats) at RESOLUTION spheres
-# across (default 20), PACKINGS packings a point (seeds 1..N, default 4), k_n and R_n of the
-# shipped sandstone scaled to that radius (data/params/sandstone.yaml; the ratio does not depend
-# on them at a fixed breaking stretch), its loading rates, damping and time step.
+# across (default 20), PACKINGS packings a point (seeds 1..N, default 4). The rock's scale and
+# loading are a sandstone calibration's (k_n 9.4868e7 N/m and R_n 381.6 N at r = 1.786 mm,
+# scaled to the radius by Huang's rules; breaking stretch R_n/(k_n r) = 2.2527e-3; loading rates 0.8308 and
+# 1.6615 /s with the platens' fast approach x4; local damping 0.7; density 2500 kg/m^3; radius
+# ratio 1.5; the spectral time step): the ratio does not depend on k_n and R_n at a fixed
+# breaking stretch and dimensionless rate.
 # Writes OUT/runs.csv (one row per test) and OUT/map.md (means with standard errors), and
 # OUT/map.png (sigma_c/sigma_t against gamma).
 # usage: [RESOLUTION=20] [PACKINGS=4] [GAMMAS="1.05 1.2 1.33 1.5"] [RATIOS="1 4 8"] \
@@ -22,24 +25,21 @@ packings=${PACKINGS:-4}
 gammas=${GAMMAS:-1.05 1.2 1.33 1.5}
 ratios=${RATIOS:-1 4 8}
 mkdir -p "$out/runs"
-params="$root/data/params/sandstone.yaml"
-value() { awk -v k="$1:" '$1 == k { print $2; exit }' "$params"; }
-r0=$(value radius)
 r=$(python3 -c "print(0.025 / $resolution)")
-k_n=$(python3 -c "print($(value k_n) * $r / $r0)")
-R_n=$(python3 -c "print($(value R_n) * ($r / $r0) ** 2)")
+k_n=$(python3 -c "print(94867559.262155399 * $r / 0.0017857142857142859)")
+R_n=$(python3 -c "print(381.6253113818442 * ($r / 0.0017857142857142859) ** 2)")
 mu=$(python3 -c "import math; print(math.tan(math.radians(30)))")
 write_config() {  # test gamma ratio seed -> file
   local test=$1 gamma=$2 ratio=$3 seed=$4 file=$5 shape rate
   if [ "$test" = ucs ]; then
-    shape="shape: cylinder, diameter: 50 mm, height: 100 mm"; rate=$(value ucs_strain_rate)
+    shape="shape: cylinder, diameter: 50 mm, height: 100 mm"; rate=0.83076909307138191
   else
-    shape="shape: disc, diameter: 50 mm, height: 25 mm"; rate=$(value brazilian_strain_rate)
+    shape="shape: disc, diameter: 50 mm, height: 25 mm"; rate=1.6615381861427638
   fi
   cat > "$file" <<YAML
-material: {k_n: $k_n N/m, k_T: $(python3 -c "print(0.17 * $k_n)") N/m, R_n: $R_n N, R_T: $(python3 -c "print($ratio * $R_n)") N, friction: $mu, bond_shear_friction: $mu, density: $(value density) kg/m^3}
-specimen: {packing: random, $shape, radius: $r m, radius_ratio: $(value radius_ratio), bond_gap: $(python3 -c "print(2 * ($gamma - 1))"), seed: $seed}
-loading: {strain_rate: $rate, approach_factor: $(value approach_factor), control: ramp}
+material: {k_n: $k_n N/m, k_T: $(python3 -c "print(0.17 * $k_n)") N/m, R_n: $R_n N, R_T: $(python3 -c "print($ratio * $R_n)") N, friction: $mu, bond_shear_friction: $mu, density: 2500 kg/m^3}
+specimen: {packing: random, $shape, radius: $r m, radius_ratio: 1.5, bond_gap: $(python3 -c "print(2 * ($gamma - 1))"), seed: $seed}
+loading: {strain_rate: $rate, approach_factor: 4, control: ramp}
 damping: {local: 0.7}
 time_step: {safety: 0.9, estimate: spectral}
 output: {snapshot: false, plot: false}
