@@ -174,6 +174,7 @@ add_executable(rockdem_tests
   tests/test_scaling.cpp
   tests/test_target.cpp
   tests/test_rolling.cpp
+  tests/test_flat_joint.cpp
   tests/test_calibration.cpp
   tests/test_probe.cpp
   tests/test_balanced_runs.cpp

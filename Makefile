@@ -49,7 +49,7 @@ test: build
 # Unreachable run whole calibrations; the thread-count check, while BalancedRuns runs both
 # thread counts. Sanitized, they were a third of CI's time. They still run in `make test`.
 # SAN_SKIP= runs everything.
-SAN_SKIP ?= ShippedParams.ReproducesItsVerification/granite|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount
+SAN_SKIP ?= ShippedParams.ReproducesItsVerification/granite|Calibration.(RoundTrip|Screening)[A-Za-z]*|Lab.SameSeedSameResultAnyThreadCount|Lab.FlatJointsSameResultAnyThreadCount
 
 # The whole test suite again, built with clang's AddressSanitizer + UndefinedBehaviorSanitizer
 # (a separate build folder); any report fails the test that triggered it.

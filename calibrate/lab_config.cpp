@@ -29,7 +29,7 @@ const char* lab_test_name(LabTest test) {
 MaterialConfig read_material(const ConfigNode& m) {
   // Parameter files written by the calibration carry extra keys; they are accepted here.
   m.allow_keys({"k_n", "k_T", "R_n", "R_T", "friction", "density", "rolling_friction",
-                "bond_shear_friction"});
+                "bond_shear_friction", "flat_joint_elements", "flat_joint_radius"});
   MaterialConfig c;
   c.k_n = m.quantity("k_n", dim::kStiffness, Range::positive());
   c.k_T = m.quantity("k_T", dim::kStiffness, Range::positive());
@@ -39,6 +39,11 @@ MaterialConfig read_material(const ConfigNode& m) {
   c.density = m.quantity("density", dim::kDensity, Range::positive());
   c.rolling_friction = m.number("rolling_friction", Range::closed(0.0, 10.0), 0.0);
   c.bond_shear_friction = m.number("bond_shear_friction", Range::closed(0.0, 10.0), 0.0);
+  c.flat_joint_elements =
+      static_cast<int>(m.integer("flat_joint_elements", 0, kernel::kMaxFlatJointElements, 0));
+  if (c.flat_joint_elements == 1 || c.flat_joint_elements == 2)
+    m.fail("flat_joint_elements", "must be 0 (point bonds) or in [3, 8]");
+  c.flat_joint_radius = m.number("flat_joint_radius", Range{0.0, 1.0, true, false}, 1.0);
   return c;
 }
 
@@ -84,7 +89,7 @@ CalibratedRock read_calibrated_rock(const std::string& file) {
   const ConfigNode specimen = params.section("specimen");
   rock.radius = specimen.quantity("radius", dim::kLength, Range::positive());
   rock.radius_ratio = specimen.number("radius_ratio", Range::closed(1.0, 10.0), 1.5);
-  rock.bond_gap = specimen.number("bond_gap", Range::closed(0.0, 1.0), 0.1);
+  rock.bond_gap = specimen.number("bond_gap", Range::closed(0.0, 2.0), 0.1);
   rock.slit_fraction = specimen.number("slit_fraction", slit_fraction_range(), 0.0);
   rock.local_damping = params.section("damping").number("local", Range{0.0, 1.0, false, true}, 0.7);
   const ConfigNode step = params.section("time_step");
@@ -164,7 +169,7 @@ SpecimenConfig read_specimen(const ConfigNode& s, LabTest test, const Calibrated
   c.radius_ratio =
       s.number("radius_ratio", Range::closed(1.0, 10.0), rock ? rock->radius_ratio : 1.5);
   c.seed = static_cast<std::uint64_t>(s.integer("seed", 0, kMaxPackingSeed, 1));
-  c.bond_gap = s.number("bond_gap", Range::closed(0.0, 1.0), rock ? rock->bond_gap : 0.1);
+  c.bond_gap = s.number("bond_gap", Range::closed(0.0, 2.0), rock ? rock->bond_gap : 0.1);
   c.slit_fraction =
       s.number("slit_fraction", slit_fraction_range(), rock ? rock->slit_fraction : 0.0);
   c.solid_fraction = s.number("solid_fraction", Range::closed(0.3, 0.66), 0.61);
@@ -219,6 +224,8 @@ kernel::SimulationOptions kernel_options(const LabConfig& c) {
             c.material.bond_shear_friction};
   o.friction = c.material.friction;
   o.rolling_friction = c.material.rolling_friction;
+  o.flat_joint.elements = c.material.flat_joint_elements;
+  o.flat_joint.radius_factor = c.material.flat_joint_radius;
   return o;
 }
 

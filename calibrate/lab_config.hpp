@@ -32,8 +32,12 @@ struct MaterialConfig {
   double friction = 0.5;  ///< sphere-sphere Coulomb coefficient after debonding [-]
   double density = 0;     ///< particle density [kg/m^3]
   /// Rolling friction of sphere-sphere contacts after debonding [-]; 0: off (the seed
-  /// paper's model). The model option that lets sigma_c / sigma_t exceed ~5.
+  /// paper's model).
   double rolling_friction = 0.0;
+  /// Elements of each flat-joint interface, 0 (point bonds, default) or [3, 8] [-].
+  int flat_joint_elements = 0;
+  /// Flat-joint interface radius over the smaller sphere radius of the pair, (0, 1] [-].
+  double flat_joint_radius = 1.0;
   /// Bond shear strength grows by this times the compressive normal force [-]; 0: off.
   double bond_shear_friction = 0.0;
 };

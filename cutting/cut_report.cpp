@@ -279,7 +279,11 @@ void write_cut_result(const std::string& result_path, const CutConfig& c, const 
     << YAML::Value << m.k_n << YAML::Key << "k_T" << YAML::Value << m.k_T << YAML::Key << "R_n"
     << YAML::Value << m.R_n << YAML::Key << "R_T" << YAML::Value << m.R_T << YAML::Key << "friction"
     << YAML::Value << m.friction << YAML::Key << "rolling_friction" << YAML::Value
-    << m.rolling_friction << YAML::Key << "density" << YAML::Value << m.density << YAML::EndMap
+    << m.rolling_friction << YAML::Key << "density" << YAML::Value << m.density;
+  if (m.flat_joint_elements > 0)
+    y << YAML::Key << "flat_joint_elements" << YAML::Value << m.flat_joint_elements << YAML::Key
+      << "flat_joint_radius" << YAML::Value << m.flat_joint_radius;
+  y << YAML::EndMap
     << YAML::Comment("SI; rescaled from the parameter file's radius by Huang's scaling");
   y << YAML::Key << "params" << YAML::Value << c.rock.params_file;
   y << YAML::Key << "cost" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "steps"

@@ -88,6 +88,8 @@ CutScene make_cut_scene(const CutConfig& c) {
   o.bond = {m.k_n, m.k_T, m.R_n, m.R_T, 0.0, m.bond_shear_friction};
   o.friction = m.friction;
   o.rolling_friction = m.rolling_friction;
+  o.flat_joint.elements = m.flat_joint_elements;
+  o.flat_joint.radius_factor = m.flat_joint_radius;
   o.local_damping = c.rock.local_damping;
   o.time_step_safety = c.rock.time_step_safety;
   o.estimate = c.rock.time_step_estimate;

@@ -67,6 +67,15 @@ void Simulation::add_bond(int i, int j) {
   bond_reduced_mass_.push_back(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]));
   bond_intact_.push_back(1);
   bond_separated_.push_back(0);
+  if (flat_joints()) {
+    FlatJointState joint;
+    joint.axis = any_perpendicular((p.position[j] - p.position[i]).normalized());
+    flat_joint_.push_back(joint);
+    const double radius = options_.flat_joint.radius_factor * std::min(p.radius[i], p.radius[j]);
+    flat_joint_rho_.push_back(flat_joint_centroid(radius, options_.flat_joint.elements));
+    flat_joint_broken_now_.push_back(0);
+    flat_joint_released_.push_back(0.0);
+  }
   bonded_to_[i].push_back(static_cast<int>(bonds_.size()) - 1);
   bonded_to_[j].push_back(static_cast<int>(bonds_.size()) - 1);
   ++intact_bonds_;
@@ -87,6 +96,15 @@ void Simulation::release_bond(std::size_t b, const Vec3& shear) {
 int Simulation::slit_bonds(double fraction, std::uint64_t seed) {
   if (!(fraction >= 0.0 && fraction <= 1.0))
     throw std::invalid_argument("slit_bonds: the fraction must be in [0, 1]");
+  if (flat_joints()) {  // slit interfaces: every element unbonded, the interface kept
+    int slit = 0;
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      if (bond_intact_[b] && pair_uniform(seed, bonds_.i[b], bonds_.j[b]) < fraction) {
+        flat_joint_[b].broken.fill(1);
+        ++slit;
+      }
+    return slit;
+  }
   return release_bonds([&](int i, int j) { return pair_uniform(seed, i, j) < fraction; });
 }
 
@@ -244,7 +262,13 @@ int Simulation::asleep_count() const {
 }
 
 double Simulation::coordination_number() const {
-  return particles_.size() ? 2.0 * intact_bonds_ / static_cast<double>(particles_.size()) : 0.0;
+  int bonded = intact_bonds_;
+  if (flat_joints()) {  // interfaces with a bonded element
+    bonded = 0;
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      bonded += bond_intact_[b] && flat_joint_[b].bonded(options_.flat_joint.elements) > 0;
+  }
+  return particles_.size() ? 2.0 * bonded / static_cast<double>(particles_.size()) : 0.0;
 }
 
 namespace {
@@ -454,6 +478,14 @@ void Simulation::compute_bond_forces() {
   const long chunks = (n + kChunk - 1) / kChunk;
   const bool avx_bonds = use_avx_;
   const BondArraysView view = bond_arrays_view();
+  if (flat_joints()) {  // one interface at a time: its elements are the inner loop
+#pragma omp parallel for schedule(guided, 64) if (n > options_.parallel_threshold)
+    for (long item = 0; item < n; ++item) {
+      const long b = listed ? list[item] : item;
+      if (bond_intact_[b]) compute_flat_joint(b, dt);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(guided, 4) if (n > options_.parallel_threshold)
   for (long chunk = 0; chunk < chunks; ++chunk) {
     long intact[kChunk];
@@ -477,12 +509,15 @@ void Simulation::compute_bond_forces() {
   }
 }
 
-void Simulation::compute_bond(long b, double dt) {
+PairKinematics Simulation::pair_kinematics(int i, int j) const {
   const auto& p = particles_;
-  const int i = bonds_.i[b], j = bonds_.j[b];
-  const auto k =
-      sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j], p.velocity[i],
-                             p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]);
+  return sphere_pair_kinematics(p.position[i], p.position[j], p.radius[i], p.radius[j],
+                                p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                p.angular_velocity[j]);
+}
+
+void Simulation::compute_bond(long b, double dt) {
+  const auto k = pair_kinematics(bonds_.i[b], bonds_.j[b]);
   const auto r = bond_brittle_force(options_.bond, k, bond_rest_[b], bonds_.shear[b],
                                     bond_reduced_mass_[b], dt);
   bond_failure_[b] = static_cast<unsigned char>(r.failure);
@@ -490,6 +525,66 @@ void Simulation::compute_bond(long b, double dt) {
   bonds_.force[b] = r.force_on_i;
   bonds_.torque_i[b] = k.arm_i * lever;
   bonds_.torque_j[b] = k.arm_j * lever;
+}
+
+void Simulation::compute_flat_joint(long b, double dt) {
+  const auto& p = particles_;
+  const int i = bonds_.i[b], j = bonds_.j[b];
+  const auto k = pair_kinematics(i, j);
+  const auto r =
+      flat_joint_force(options_.bond, options_.friction, options_.flat_joint.elements,
+                       flat_joint_rho_[b], k, p.angular_velocity[i], p.angular_velocity[j],
+                       bond_rest_[b], flat_joint_[b], bond_reduced_mass_[b], dt);
+  bond_failure_[b] = static_cast<unsigned char>(r.broken_now ? r.last_failure : BondFailure::kNone);
+  flat_joint_broken_now_[b] = static_cast<unsigned char>(r.broken_now);
+  flat_joint_released_[b] = r.released;
+  bonds_.work[b] = r.slip_work;
+  const Vec3 lever = k.normal.cross(r.force_on_i);
+  bonds_.force[b] = r.force_on_i;
+  bonds_.torque_i[b] = k.arm_i * lever + r.moment_on_i;
+  bonds_.torque_j[b] = k.arm_j * lever - r.moment_on_i;
+}
+
+void Simulation::break_flat_joints() {
+  const auto& p = particles_;
+  const int elements = options_.flat_joint.elements;
+  const bool listed = !asleep_.empty();
+  const std::size_t n = listed ? active_.bonds.size() : bonds_.size();
+  for (std::size_t item = 0; item < n; ++item) {
+    const std::size_t b = listed ? active_.bonds[item] : item;
+    if (!bond_intact_[b]) continue;
+    friction_work_ += bonds_.work[b];
+    const int i = bonds_.i[b], j = bonds_.j[b];
+    const Vec3 d = p.position[j] - p.position[i];
+    if (flat_joint_broken_now_[b]) {
+      broken_energy_ += flat_joint_released_[b];
+      const Vec3 point = p.position[i] + d * p.radius[i] / (p.radius[i] + p.radius[j]);
+      for (int e = 0; e < flat_joint_broken_now_[b]; ++e)
+        breaks_.push_back({time_, point, static_cast<BondFailure>(bond_failure_[b]), i, j});
+    }
+    FlatJointState& joint = flat_joint_[b];
+    if (joint.bonded(elements) > 0) continue;
+    // With every element broken the interface still bears compression and resists rolling
+    // through its elements. Once every element is open and the surfaces are apart, the pair
+    // has separated: it goes on as a contact that forms on touch (nothing acts at that moment).
+    const double distance = d.norm(), touch = p.radius[i] + p.radius[j];
+    if (distance < touch || distance < bond_rest_[b]) continue;
+    const double u = distance - bond_rest_[b], rho = flat_joint_rho_[b];
+    bool open = true;
+    for (int e = 0; e < elements && open; ++e)
+      open = flat_joint_opening(joint, u, rho, e, elements) >= 0.0;
+    if (!open) continue;
+    broken_energy_ += flat_joint_energy(options_.bond, elements, rho, u, joint);
+    bonds_.force[b].setZero();
+    bonds_.torque_i[b].setZero();
+    bonds_.torque_j[b].setZero();
+    bonds_.work[b] = 0.0;
+    release_bond(b);
+    contacts_.reach.back() = touch;
+    bond_separated_[b] = 1;
+    if (listed) active_.contacts.push_back(static_cast<int>(contacts_.size()) - 1);
+  }
+  if (contact_gather_dirty_) contacts_.resize_outputs();
 }
 
 namespace {
@@ -557,6 +652,7 @@ void Simulation::mark_separated_bonds() {
 }
 
 void Simulation::break_bonds() {
+  if (flat_joints()) return break_flat_joints();
   const auto& p = particles_;
   const bool listed = !asleep_.empty();
   const std::size_t n = listed ? active_.bonds.size() : bonds_.size();
@@ -1097,8 +1193,11 @@ double Simulation::bond_energy() const {
   double e = 0.0;
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     if (!bond_intact_[b]) continue;
-    const double u = (p.position[bonds_.j[b]] - p.position[bonds_.i[b]]).norm() - bond_rest_[b];
-    e += bond_brittle_energy(options_.bond, u, bonds_.shear[b]);
+    const Vec3 d = p.position[bonds_.j[b]] - p.position[bonds_.i[b]];
+    const double u = d.norm() - bond_rest_[b];
+    e += flat_joints() ? flat_joint_energy(options_.bond, options_.flat_joint.elements,
+                                           flat_joint_rho_[b], u, flat_joint_[b])
+                       : bond_brittle_energy(options_.bond, u, bonds_.shear[b]);
   }
   return e;
 }
@@ -1122,7 +1221,8 @@ std::size_t Simulation::memory_bytes() const {
                   bytes(p.fixed) + bytes(position_at_rebuild_) + bytes(damping_work_);
   b += bytes(bonds_) + bytes(bond_rest_) + bytes(bond_reduced_mass_) + bytes(bond_intact_) +
        bytes(bond_separated_) + bytes(bond_failure_) + bytes(bond_gather_start_) +
-       bytes(bond_gather_);
+       bytes(bond_gather_) + bytes(flat_joint_) + bytes(flat_joint_rho_) +
+       bytes(flat_joint_broken_now_) + bytes(flat_joint_released_);
   for (const auto& list : bonded_to_) b += bytes(list) + sizeof(list);
   b += bytes(contacts_) + bytes(contact_gather_start_) + bytes(contact_gather_);
   for (const auto& w : walls_) b += bytes(w.candidates) + bytes(w.shear);

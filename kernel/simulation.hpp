@@ -250,7 +250,15 @@ class Simulation {
   void build_gather(const PairArrays& pairs, std::vector<int>& start, std::vector<int>& entries,
                     const std::vector<unsigned char>* keep = nullptr);
   void compute_bond_forces();
+  PairKinematics pair_kinematics(int i, int j) const;  // of spheres i and j now
   void compute_bond(long b, double dt);
+  void compute_flat_joint(long b, double dt);
+  /// The flat-joint pass's serial part: sums the step's slip work and released energy in bond
+  /// order, records each element break, and turns an interface whose last element broke into
+  /// a frictional contact.
+  void break_flat_joints();
+  bool flat_joints() const { return options_.flat_joint.elements > 0; }
+  void visit_flat_joints(StateVisitor& v);  // checkpoint part of visit_state
   template <class D>
   void compute_bond_lanes(const long* b, double dt);
   BondArraysView bond_arrays_view();
@@ -310,6 +318,12 @@ class Simulation {
   // Per bond: broken, and its contact has since separated; it then touches at the radius sum.
   std::vector<unsigned char> bond_separated_;
   std::vector<unsigned char> bond_failure_;  // per step: BondFailure of each bond
+  // Flat joints only (empty otherwise), per bond: the interface, its element centroid
+  // distance [m], and this step's element breaks and released energy [J].
+  std::vector<FlatJointState> flat_joint_;
+  std::vector<double> flat_joint_rho_;
+  std::vector<unsigned char> flat_joint_broken_now_;
+  std::vector<double> flat_joint_released_;
   std::vector<int> bond_gather_start_, bond_gather_;
   std::vector<std::vector<int>> bonded_to_;  // per particle: bond indices (for exclusion)
   int intact_bonds_ = 0;

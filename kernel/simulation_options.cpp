@@ -40,6 +40,11 @@ bool SimulationOptions::IsValid(std::string* error) const {
          check(positive(bond.R_T), "bond.R_T", "(0, inf) N", bond.R_T, error) &&
          check(friction >= 0.0 && std::isfinite(friction), "friction", "[0, inf)", friction,
                error) &&
+         check(flat_joint.elements == 0 ||
+                   (flat_joint.elements >= 3 && flat_joint.elements <= kMaxFlatJointElements),
+               "flat_joint.elements", "0 or [3, 8]", flat_joint.elements, error) &&
+         check(flat_joint.radius_factor > 0.0 && flat_joint.radius_factor <= 1.0,
+               "flat_joint.radius_factor", "(0, 1]", flat_joint.radius_factor, error) &&
          check(rolling_friction >= 0.0 && rolling_friction <= 10.0, "rolling_friction", "[0, 10]",
                rolling_friction, error) &&
          check(local_damping >= 0.0 && local_damping < 1.0, "local_damping", "[0, 1)",

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "kernel/law_bond_brittle.hpp"
+#include "kernel/law_flat_joint.hpp"
 #include "kernel/parallel_ranges.hpp"
 #include "kernel/vec.hpp"
 
@@ -34,6 +35,9 @@ TimeStepEstimate parse_time_step_estimate(const std::string& name);
 struct SimulationOptions {
   BondBrittleParams bond{0, 0, 0, 0, 0};  ///< k_n [N/m], k_T [N/m], R_n [N], R_T [N]
   double friction = 0.5;  ///< Coulomb coefficient between spheres after debonding [-]
+  /// Bonds as flat-joint interfaces (kernel/law_flat_joint.hpp) where elements > 0; the bond's
+  /// k_n, k_T, R_n, R_T are then the whole interface's. Default: point bonds.
+  FlatJointParams flat_joint;
   /// Rolling friction mu_r of cohesionless sphere-sphere contacts [-]; 0 (default) turns the
   /// rolling resistance off (kernel/law_rolling_resistance.hpp).
   double rolling_friction = 0.0;

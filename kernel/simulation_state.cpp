@@ -1,6 +1,7 @@
 // What a checkpoint holds: every member of the simulation that changes while it runs. Members
 // fixed at construction (radii, masses, bond rest lengths, options) come from rebuilding the
 // scene and are only checked; derived scratch (force gathers) is rebuilt on the next step.
+#include <algorithm>
 #include <string>
 
 #include "kernel/simulation.hpp"
@@ -127,6 +128,35 @@ void visit_breaks(StateVisitor& v, std::vector<BondBreak>& breaks) {
 
 }  // namespace
 
+void Simulation::visit_flat_joints(StateVisitor& v) {
+  // Flattened, per bond: the frame's axis; the rotation's two components and then each
+  // element slot's two shear components; each slot's break flag.
+  constexpr std::size_t m = kMaxFlatJointElements, per_bond = 2 + 2 * m;
+  const std::size_t n = flat_joint_.size();
+  std::vector<Vec3> axis(n);
+  std::vector<double> values(per_bond * n);
+  std::vector<unsigned char> broken(m * n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const FlatJointState& joint = flat_joint_[b];
+    axis[b] = joint.axis;
+    std::copy(joint.bend.begin(), joint.bend.end(), values.begin() + per_bond * b);
+    std::copy(joint.shear.begin(), joint.shear.end(), values.begin() + per_bond * b + 2);
+    std::copy(joint.broken.begin(), joint.broken.end(), broken.begin() + m * b);
+  }
+  same_length(v, "flat_joint_axis", axis);
+  same_length(v, "flat_joint_values", values);
+  same_length(v, "flat_joint_broken", broken);
+  if (!v.loading()) return;
+  for (std::size_t b = 0; b < n; ++b) {
+    FlatJointState& joint = flat_joint_[b];
+    joint.axis = axis[b];
+    const auto first = values.begin() + per_bond * b;
+    std::copy(first, first + 2, joint.bend.begin());
+    std::copy(first + 2, first + per_bond, joint.shear.begin());
+    std::copy(broken.begin() + m * b, broken.begin() + m * (b + 1), joint.broken.begin());
+  }
+}
+
 void Simulation::visit_state(StateVisitor& v) {
   v.group("particles", [&] { visit_particles(v, particles_); });
   v.group("bonds", [&] {
@@ -137,6 +167,7 @@ void Simulation::visit_state(StateVisitor& v) {
     same_length(v, "separated", bond_separated_);
     v.array("failure", bond_failure_);  // per-step scratch, sized at the first step
     v.value("intact_count", intact_bonds_);
+    if (flat_joints()) visit_flat_joints(v);
   });
   v.group("contacts", [&] { visit_pairs(v, contacts_); });
   long walls = static_cast<long>(walls_.size()), tools = static_cast<long>(tools_.size());

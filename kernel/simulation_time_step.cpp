@@ -24,8 +24,17 @@ double Simulation::element_max_frequency() const {
     return InteractionStiffness{i,     j, k_n, k_T, stretch * p.radius[i], stretch * p.radius[j],
                                 k_roll};
   };
+  // A flat joint's elements add a bending spring k_n rho^2 / 2 and a twisting one k_T rho^2 on
+  // the relative rotation; the larger stands for both (the twist is not coupled to the shear,
+  // so this bounds its mode too).
+  auto flat_joint_roll = [&](std::size_t b) {
+    if (!flat_joints()) return 0.0;
+    const double rho = flat_joint_rho_[b];
+    return std::max(0.5 * k_n, k_T) * rho * rho;
+  };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b]) list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], bond_rest_[b], 0.0));
+    if (bond_intact_[b])
+      list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], bond_rest_[b], flat_joint_roll(b)));
   const bool rolling = options_.rolling_friction > 0.0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const int i = contacts_.i[c], j = contacts_.j[c];
@@ -71,8 +80,15 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
     return s;
   };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bond_intact_[b] && !(held(bonds_.i[b]) && held(bonds_.j[b])))
-      list.push_back(sphere_pair(bonds_.i[b], bonds_.j[b], 0.0));
+    if (bond_intact_[b] && !(held(bonds_.i[b]) && held(bonds_.j[b]))) {
+      LinearInteraction s = sphere_pair(bonds_.i[b], bonds_.j[b], 0.0);
+      if (flat_joints()) {  // the intact interface's bending and twisting springs
+        const double rho = flat_joint_rho_[b];
+        s.k_roll = 0.5 * k_n * rho * rho;
+        s.k_twist = k_T * rho * rho;
+      }
+      list.push_back(s);
+    }
   // Every listed pair counts, touching or not: one that closes before the next build must not
   // find the step too long. That makes the estimate an upper bound over the list's contacts.
   const double rolling = options_.rolling_friction > 0.0 ? 1.0 : 0.0;

@@ -137,9 +137,10 @@ void apply_system(std::span<const LinearInteraction> springs, const Incidence& x
         w.theta[i] += s.arm_i * lever;
       }
       Vec3 roll = Vec3::Zero();
-      if (s.k_roll > 0.0) {
+      if (s.k_roll > 0.0 || s.k_twist > 0.0) {
         const Vec3 relative = ti - tj;
-        roll = s.k_roll * (relative - relative.dot(n) * n);
+        const double twist = relative.dot(n);
+        roll = s.k_roll * (relative - twist * n) + (s.k_twist * twist) * n;
         if (own_i) w.theta[i] += roll;
       }
       if (!own_j) return;

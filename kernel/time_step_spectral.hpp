@@ -25,6 +25,8 @@ struct LinearInteraction {
   double k_T = 0.0;             ///< across the normal, at the contact point [N/m]
   /// On the relative rolling, (theta_i - theta_j) across the normal [N m/rad]; 0: none.
   double k_roll = 0.0;
+  /// On the relative twist, (theta_i - theta_j) along the normal [N m/rad]; 0: none.
+  double k_twist = 0.0;
 };
 
 struct SpectralOptions {

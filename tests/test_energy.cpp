@@ -73,11 +73,14 @@ TEST(EnergyBalance, LocalDampingWorkIsWhatTheBondLoses) {
 namespace {
 
 // Runs a small UCS past its peak and checks that the whole budget closes within 1 %.
-calibrate::LabResult expect_ucs_budget_closes(const std::string& material,
-                                              const std::string& specimen_extra) {
+calibrate::LabResult expect_ucs_budget_closes(
+    const std::string& material, const std::string& specimen_extra,
+    const std::string& size = "diameter: 8 mm, height: 16 mm") {
   const auto c = ts::lab_config("material: {" + material +
                                     ", density: 2500 kg/m^3}\n"
-                                    "specimen: {shape: cylinder, diameter: 8 mm, height: 16 mm, "
+                                    "specimen: {shape: cylinder, " +
+                                    size +
+                                    ", "
                                     "radius: 0.5 mm, seed: 3" +
                                     specimen_extra +
                                     "}\n"
@@ -111,6 +114,16 @@ TEST(EnergyBalance, UcsWithSlitInterfacesAndRollingResistanceClosesWithinOnePerc
       "k_n: 5.4e6 N/m, k_T: 5.4e6 N/m, R_n: 86 N, R_T: 172 N, friction: 1, rolling_friction: 1",
       ", bond_gap: 0.8, slit_fraction: 0.7");
   EXPECT_GT(r.slit_bonds, r.bonds / 2);
+}
+
+// Flat joints: element breaks release energy, broken elements slide, and the interfaces'
+// bending springs hold energy too (docs/formulation.md, "Flat joints").
+TEST(EnergyBalance, FlatJointedUcsToPostPeakClosesWithinOnePercent) {
+  const auto r = expect_ucs_budget_closes(
+      "k_n: 5.4e6 N/m, k_T: 2.16e6 N/m, R_n: 86 N, R_T: 172 N, friction: 0.5, "
+      "bond_shear_friction: 0.5, flat_joint_elements: 4",
+      "", "diameter: 5 mm, height: 10 mm");
+  EXPECT_GT(r.energy.broken, 0.0);
 }
 
 // A wall that would travel more than half the Verlet skin in one step would skip contacts:

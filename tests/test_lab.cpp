@@ -68,6 +68,29 @@ TEST(Lab, SameSeedSameResultAnyThreadCount) {
   EXPECT_NE(calibrate::run_ucs(other).sigma_c, a.sigma_c);
 }
 
+// Flat joints run one interface per loop item, and sum their slip work and breaks in bond
+// order afterwards: the thread count changes no bit either.
+TEST(Lab, FlatJointsSameResultAnyThreadCount) {
+  auto config = ts::lab_config(
+      kMaterial +
+          "specimen: {shape: cylinder, diameter: 5 mm, height: 10 mm, radius: 0.5 mm, seed: 3}\n"
+          "loading: {strain_rate: 10}\n"
+          "output: {snapshot: false, plot: false}\n",
+      LabTest::kUcs);
+  config.material.flat_joint_elements = 4;
+  config.kernel.parallel_threshold = 0;
+  omp_set_num_threads(1);
+  const auto a = calibrate::run_ucs(config);
+  omp_set_num_threads(2);
+  const auto b = calibrate::run_ucs(config);
+  EXPECT_EQ(a.stop_reason, "post_peak");
+  ASSERT_EQ(a.curve.size(), b.curve.size());
+  for (std::size_t k = 0; k < a.curve.size(); ++k) EXPECT_EQ(a.curve[k].stress, b.curve[k].stress);
+  EXPECT_EQ(a.sigma_c, b.sigma_c);
+  EXPECT_EQ(a.breaks.size(), b.breaks.size());
+  EXPECT_EQ(a.energy.friction, b.energy.friction);
+}
+
 TEST(Lab, OutputSamplingDoesNotChangeTheLoading) {
   // The platen is controlled on the loading's own time scale, not at the output samples: with
   // a fast approach (which ends at the first break) 400 and 4,000 samples break the same bonds at

@@ -104,6 +104,32 @@ TEST_P(RestartBoundary, CutContinuedFromItsCheckpointMatchesTheUninterruptedRun)
   EXPECT_THROW(cutting::check_restart(config, files), io::InputError);
 }
 
+// A flat-jointed rock: the interfaces' frames, rotations, element shears and breaks are part
+// of the checkpoint.
+TEST(Restart, FlatJointedCutContinuesBitForBit) {
+  const auto dir = ts::scratch("restart-flat-joint");
+  std::string text = kCase;
+  const std::string before = "friction: 0.5, density";
+  text.replace(text.find(before), before.size(), "friction: 0.5, flat_joint_elements: 4, density");
+  // Stronger under the tool than the point-bonded rock: a stiffer tool keeps the spheres out.
+  const std::string tool = "friction: 0.3}";
+  text.replace(text.find(tool), tool.size(), "friction: 0.3, stiffness_ratio: 10}");
+  ts::write_text(dir / "case.yaml", text);
+  const auto config =
+      cutting::read_cut_config(io::ConfigNode::load_file((dir / "case.yaml").string()));
+  ASSERT_EQ(config.rock.material.flat_joint_elements, 4);
+  cutting::CutRunFiles files;
+  files.checkpoint = (dir / "checkpoint.h5").string();
+  files.input_hash = "same";
+  const auto whole = cutting::run_cut(config, files);
+  ASSERT_TRUE(fs::exists(files.checkpoint));
+  files.restart = files.checkpoint;
+  files.checkpoint = (dir / "again.h5").string();
+  const auto continued = cutting::run_cut(config, files);
+  EXPECT_TRUE(continued.restarted);
+  expect_same(whole, continued);
+}
+
 INSTANTIATE_TEST_SUITE_P(Layers, RestartBoundary, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "absorbing" : "held"; });
 

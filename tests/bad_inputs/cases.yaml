@@ -21,6 +21,8 @@
 - {kind: ucs, file: ucs/negative_friction.yaml, expect: "'material.friction'"}
 - {kind: ucs, file: ucs/zero_density.yaml, expect: "'material.density'"}
 - {kind: ucs, file: ucs/slit_fraction_one.yaml, expect: "'specimen.slit_fraction' (line 2): value 1 is outside the allowed range [0, 1)"}
+- {kind: ucs, file: ucs/flat_joint_two_elements.yaml, expect: "'material.flat_joint_elements' (line 1): must be 0 (point bonds) or in [3, 8]"}
+- {kind: ucs, file: ucs/flat_joint_radius_zero.yaml, expect: "'material.flat_joint_radius' (line 1): value 0 is outside the allowed range (0, 1]"}
 - {kind: ucs, file: ucs/radius_too_large.yaml, expect: "fewer than 4 particles"}
 - {kind: ucs, file: ucs/too_many_particles.yaml, expect: "more than this machine's memory"}
 - {kind: ucs, file: ucs/astronomical_particles.yaml, expect: "more than this machine's memory"}
