@@ -14,9 +14,11 @@
 # Writes OUT/runs.csv (one row per test) and OUT/map.md (means with standard errors), and
 # OUT/map.png (sigma_c/sigma_t against gamma).
 # ELEMENTS=N (3 to 8) bonds the pairs by flat joints of N elements instead of point bonds
-# (material key flat_joint_elements), SLIT=f leaves a fraction f of the interfaces slit.
+# (material key flat_joint_elements) of radius FJ_RADIUS x the smaller sphere's (default 1),
+# SLIT=f leaves a fraction f of the interfaces slit,
+# ROLLING=mu_r gives the broken pairs rolling resistance (material key rolling_friction).
 # usage: [RESOLUTION=20] [PACKINGS=4] [GAMMAS="1.05 1.2 1.33 1.5"] [RATIOS="1 4 8"] \
-#        [ELEMENTS=0] [SLIT=0] scripts/reach-map.sh [ROCKDEM_BINARY] [OUT] [PARALLEL]
+#        [ELEMENTS=0] [FJ_RADIUS=1] [SLIT=0] [ROLLING=0] scripts/reach-map.sh [ROCKDEM_BINARY] [OUT] [PARALLEL]
 set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/reach_map}
@@ -28,6 +30,8 @@ gammas=${GAMMAS:-1.05 1.2 1.33 1.5}
 ratios=${RATIOS:-1 4 8}
 elements=${ELEMENTS:-0}
 slit=${SLIT:-0}
+rolling=${ROLLING:-0}
+fj_radius=${FJ_RADIUS:-1}
 mkdir -p "$out/runs"
 r=$(python3 -c "print(0.025 / $resolution)")
 k_n=$(python3 -c "print(94867559.262155399 * $r / 0.0017857142857142859)")
@@ -41,7 +45,7 @@ write_config() {  # test gamma ratio seed -> file
     shape="shape: disc, diameter: 50 mm, height: 25 mm"; rate=1.6615381861427638
   fi
   cat > "$file" <<YAML
-material: {k_n: $k_n N/m, k_T: $(python3 -c "print(0.17 * $k_n)") N/m, R_n: $R_n N, R_T: $(python3 -c "print($ratio * $R_n)") N, friction: $mu, bond_shear_friction: $mu, flat_joint_elements: $elements, density: 2500 kg/m^3}
+material: {k_n: $k_n N/m, k_T: $(python3 -c "print(0.17 * $k_n)") N/m, R_n: $R_n N, R_T: $(python3 -c "print($ratio * $R_n)") N, friction: $mu, bond_shear_friction: $mu, rolling_friction: $rolling, flat_joint_elements: $elements, flat_joint_radius: $fj_radius, density: 2500 kg/m^3}
 specimen: {packing: random, $shape, radius: $r m, radius_ratio: 1.5, bond_gap: $(python3 -c "print(2 * ($gamma - 1))"), slit_fraction: $slit, seed: $seed}
 loading: {strain_rate: $rate, approach_factor: 4, control: ramp}
 damping: {local: 0.7}
