@@ -17,8 +17,10 @@
 # (material key flat_joint_elements) of radius FJ_RADIUS x the smaller sphere's (default 1),
 # SLIT=f leaves a fraction f of the interfaces slit,
 # ROLLING=mu_r gives the broken pairs rolling resistance (material key rolling_friction).
+# SIGMA_3=10 (MPa) also runs each packing as a 50 x 100 mm prism, unconfined and at that
+# confinement, for the Hoek-Brown m of the pair (the triaxial test needs a prism).
 # usage: [RESOLUTION=20] [PACKINGS=4] [GAMMAS="1.05 1.2 1.33 1.5"] [RATIOS="1 4 8"] \
-#        [ELEMENTS=0] [FJ_RADIUS=1] [SLIT=0] [ROLLING=0] scripts/reach-map.sh [ROCKDEM_BINARY] [OUT] [PARALLEL]
+#        [ELEMENTS=0] [FJ_RADIUS=1] [SLIT=0] [ROLLING=0] [SIGMA_3=] scripts/reach-map.sh [ROCKDEM_BINARY] [OUT] [PARALLEL]
 set -euo pipefail
 rockdem=${1:-build/rockdem}
 out=${2:-results/reach_map}
@@ -32,22 +34,26 @@ elements=${ELEMENTS:-0}
 slit=${SLIT:-0}
 rolling=${ROLLING:-0}
 fj_radius=${FJ_RADIUS:-1}
+sigma_3=${SIGMA_3:-}
+tests="ucs brazilian${sigma_3:+ prism_ucs triaxial}"
 mkdir -p "$out/runs"
 r=$(python3 -c "print(0.025 / $resolution)")
 k_n=$(python3 -c "print(94867559.262155399 * $r / 0.0017857142857142859)")
 R_n=$(python3 -c "print(381.6253113818442 * ($r / 0.0017857142857142859) ** 2)")
 mu=$(python3 -c "import math; print(math.tan(math.radians(30)))")
 write_config() {  # test gamma ratio seed -> file
-  local test=$1 gamma=$2 ratio=$3 seed=$4 file=$5 shape rate
-  if [ "$test" = ucs ]; then
-    shape="shape: cylinder, diameter: 50 mm, height: 100 mm"; rate=0.83076909307138191
-  else
-    shape="shape: disc, diameter: 50 mm, height: 25 mm"; rate=1.6615381861427638
-  fi
+  local test=$1 gamma=$2 ratio=$3 seed=$4 file=$5 shape rate confined=""
+  case $test in
+    ucs) shape="shape: cylinder, diameter: 50 mm, height: 100 mm"; rate=0.83076909307138191 ;;
+    brazilian) shape="shape: disc, diameter: 50 mm, height: 25 mm"; rate=1.6615381861427638 ;;
+    *) shape="shape: prism, width: 50 mm, height: 100 mm"; rate=0.83076909307138191 ;;
+  esac
+  [ "$test" = triaxial ] &&
+    confined=", confining_stress: $sigma_3 MPa, max_strain: 0.1, stop_fraction: 0.7"
   cat > "$file" <<YAML
 material: {k_n: $k_n N/m, k_T: $(python3 -c "print(0.17 * $k_n)") N/m, R_n: $R_n N, R_T: $(python3 -c "print($ratio * $R_n)") N, friction: $mu, bond_shear_friction: $mu, rolling_friction: $rolling, flat_joint_elements: $elements, flat_joint_radius: $fj_radius, density: 2500 kg/m^3}
 specimen: {packing: random, $shape, radius: $r m, radius_ratio: 1.5, bond_gap: $(python3 -c "print(2 * ($gamma - 1))"), slit_fraction: $slit, seed: $seed}
-loading: {strain_rate: $rate, approach_factor: 4, control: ramp}
+loading: {strain_rate: $rate, approach_factor: 4, control: ramp$confined}
 damping: {local: 0.7}
 time_step: {safety: 0.9, estimate: spectral}
 output: {snapshot: false, plot: false}
@@ -57,10 +63,10 @@ jobs=()
 for gamma in $gammas; do
   for ratio in $ratios; do
     for seed in $(seq 1 "$packings"); do
-      for test in ucs brazilian; do
+      for test in $tests; do
         name="g${gamma}_q${ratio}_s${seed}_$test"
         write_config "$test" "$gamma" "$ratio" "$seed" "$out/runs/$name.yaml"
-        jobs+=("$test $name")
+        jobs+=("${test#prism_} $name")
       done
     done
   done
