@@ -139,7 +139,7 @@ inline FlatJointResult flat_joint_force(const BondBrittleParams& p, double frict
     // The relative twist moves element e along n x x_e = rho (cos a e2 - sin a e1).
     s1 += slide_1 - twist * rho * sn;
     s2 += slide_2 + twist * rho * c;
-    const double opening = u_n + rho * (s.bend[0] * sn - s.bend[1] * c);
+    const double opening = flat_joint_opening(s, u_n, rho, e, elements);
     double normal = k_e * opening;  // positive in tension
     const double shear_squared = s1 * s1 + s2 * s2;
     if (!s.broken[e]) {
@@ -187,6 +187,16 @@ inline FlatJointResult flat_joint_force(const BondBrittleParams& p, double frict
     r.force_on_i +=
         2.0 * p.viscous_ratio * std::sqrt(reduced_mass * p.k_n) * k.relative_velocity.dot(n) * n;
   return r;
+}
+
+/// The intact interface's springs on the relative rotation: bending k_n rho^2 / 2 about any
+/// in-plane axis (N >= 3 elements on a ring), twisting k_T rho^2 about the normal [N m/rad].
+struct FlatJointRotationalStiffness {
+  double bending, twisting;
+};
+inline FlatJointRotationalStiffness flat_joint_rotational_stiffness(const BondBrittleParams& p,
+                                                                    double rho) {
+  return {0.5 * p.k_n * rho * rho, p.k_T * rho * rho};
 }
 
 /// Elastic energy held by the interface at centre-distance stretch u_n [m] [J].

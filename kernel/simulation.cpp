@@ -465,6 +465,14 @@ void Simulation::compute_bond_forces() {
   const bool listed = !asleep_.empty();
   const int* list = active_.bonds.data();
   const auto n = static_cast<long>(listed ? active_.bonds.size() : bonds_.size());
+  if (flat_joints()) {  // one interface at a time: its elements are the inner loop
+#pragma omp parallel for schedule(guided, 64) if (n > options_.parallel_threshold)
+    for (long item = 0; item < n; ++item) {
+      const long b = listed ? list[item] : item;
+      if (bond_intact_[b]) compute_flat_joint(b, dt);
+    }
+    return;
+  }
   // The intact bonds of each chunk are packed and go eight to an AVX group (or four and two in
   // SSE2 lanes; law_bond_brittle_lanes.hpp: bit for bit the scalar law, so the grouping cannot
   // change a result). Packing matters where many listed pairs are not bonds any more: a slit
@@ -478,14 +486,6 @@ void Simulation::compute_bond_forces() {
   const long chunks = (n + kChunk - 1) / kChunk;
   const bool avx_bonds = use_avx_;
   const BondArraysView view = bond_arrays_view();
-  if (flat_joints()) {  // one interface at a time: its elements are the inner loop
-#pragma omp parallel for schedule(guided, 64) if (n > options_.parallel_threshold)
-    for (long item = 0; item < n; ++item) {
-      const long b = listed ? list[item] : item;
-      if (bond_intact_[b]) compute_flat_joint(b, dt);
-    }
-    return;
-  }
 #pragma omp parallel for schedule(guided, 4) if (n > options_.parallel_threshold)
   for (long chunk = 0; chunk < chunks; ++chunk) {
     long intact[kChunk];
@@ -554,6 +554,8 @@ void Simulation::break_flat_joints() {
     const std::size_t b = listed ? active_.bonds[item] : item;
     if (!bond_intact_[b]) continue;
     friction_work_ += bonds_.work[b];
+    FlatJointState& joint = flat_joint_[b];
+    if (!flat_joint_broken_now_[b] && joint.bonded(elements) > 0) continue;
     const int i = bonds_.i[b], j = bonds_.j[b];
     const Vec3 d = p.position[j] - p.position[i];
     if (flat_joint_broken_now_[b]) {
@@ -562,7 +564,6 @@ void Simulation::break_flat_joints() {
       for (int e = 0; e < flat_joint_broken_now_[b]; ++e)
         breaks_.push_back({time_, point, static_cast<BondFailure>(bond_failure_[b]), i, j});
     }
-    FlatJointState& joint = flat_joint_[b];
     if (joint.bonded(elements) > 0) continue;
     // With every element broken the interface still bears compression and resists rolling
     // through its elements. Once every element is open and the surfaces are apart, the pair

@@ -29,8 +29,8 @@ double Simulation::element_max_frequency() const {
   // so this bounds its mode too).
   auto flat_joint_roll = [&](std::size_t b) {
     if (!flat_joints()) return 0.0;
-    const double rho = flat_joint_rho_[b];
-    return std::max(0.5 * k_n, k_T) * rho * rho;
+    const auto springs = flat_joint_rotational_stiffness(options_.bond, flat_joint_rho_[b]);
+    return std::max(springs.bending, springs.twisting);
   };
   for (std::size_t b = 0; b < bonds_.size(); ++b)
     if (bond_intact_[b])
@@ -83,9 +83,9 @@ std::vector<LinearInteraction> Simulation::linear_interactions() const {
     if (bond_intact_[b] && !(held(bonds_.i[b]) && held(bonds_.j[b]))) {
       LinearInteraction s = sphere_pair(bonds_.i[b], bonds_.j[b], 0.0);
       if (flat_joints()) {  // the intact interface's bending and twisting springs
-        const double rho = flat_joint_rho_[b];
-        s.k_roll = 0.5 * k_n * rho * rho;
-        s.k_twist = k_T * rho * rho;
+        const auto springs = flat_joint_rotational_stiffness(options_.bond, flat_joint_rho_[b]);
+        s.k_roll = springs.bending;
+        s.k_twist = springs.twisting;
       }
       list.push_back(s);
     }
